@@ -1,0 +1,145 @@
+/* ----------------------------------------------------------------------
+   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+
+   compute plantcell/rhosum/atom: SPH density by summation, rho_i = sum_j m_j W(r_ij, h),
+   self term included, with the package's kernels. In 2-D the sum is an areal density (mass per
+   area, as LAMMPS's SPH package has it) unless the keyword thickness T divides it by the slab
+   thickness T, giving the volumetric density of the package's slab model. A diagnostic of the density that the
+   continuity equation carries (atom rho), and the reference for density re-initialisation.
+------------------------------------------------------------------------- */
+
+#include "compute_plantcell_rhosum_atom.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "plantcell_compat.h"
+#include "update.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace PlantCell;
+
+/* ---------------------------------------------------------------------- */
+
+ComputePlantCellRhosumAtom::ComputePlantCellRhosumAtom(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), kernel(KernelKind::CUBIC), thickness(1.0), nmax(0), rhosum(nullptr), list(nullptr)
+{
+  if (narg < 4)
+    error->all(FLERR, "Illegal compute plantcell/rhosum/atom command: expected "
+                      "'compute ID group plantcell/rhosum/atom h [kernel name]'");
+  h = utils::numeric(FLERR, arg[3], false, lmp);
+  if (h <= 0.0)
+    error->all(FLERR, "Compute plantcell/rhosum/atom smoothing length h = {} must be > 0", arg[3]);
+
+  int iarg = 4;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "kernel") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Compute plantcell/rhosum/atom: missing kernel name");
+      if (!kernel_from_name(arg[iarg + 1], kernel))
+        error->all(FLERR,
+                   "Compute plantcell/rhosum/atom: unknown kernel '{}' (cubic, wendland or lucy)",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "thickness") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Compute plantcell/rhosum/atom: missing thickness");
+      thickness = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (thickness <= 0.0)
+        error->all(FLERR, "Compute plantcell/rhosum/atom thickness = {} must be > 0", arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Compute plantcell/rhosum/atom: unknown keyword '{}'", arg[iarg]);
+  }
+
+  peratom_flag = 1;
+  size_peratom_cols = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputePlantCellRhosumAtom::~ComputePlantCellRhosumAtom()
+{
+  memory->destroy(rhosum);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputePlantCellRhosumAtom::init()
+{
+  // the list radius includes the skin, as LAMMPS's own custom-cutoff lists do
+  const double list_cutoff = KERNEL_SUPPORT * h + neighbor->skin;
+  const double ghost_cutoff = comm->get_comm_cutoff();
+  if (list_cutoff > ghost_cutoff)
+    error->all(FLERR,
+               "Compute plantcell/rhosum/atom: kernel support 2h = {} plus skin {} exceeds the "
+               "ghost cutoff {}; increase it with comm_modify cutoff",
+               KERNEL_SUPPORT * h, neighbor->skin, ghost_cutoff);
+  PlantCellCompat::request_list(neighbor, this, instance_me,
+                                PlantCellCompat::ListKind::FULL_OCCASIONAL, list_cutoff);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputePlantCellRhosumAtom::init_list(int, NeighList *ptr)
+{
+  list = ptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputePlantCellRhosumAtom::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax) {
+    memory->destroy(rhosum);
+    nmax = atom->nmax;
+    memory->create(rhosum, nmax, "plantcell/rhosum/atom:rhosum");
+    vector_atom = rhosum;
+  }
+  neighbor->build_one(list);
+  with_kernel(kernel, h, domain->dimension, [this](const auto &k) { sum_density(k); });
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class K> void ComputePlantCellRhosumAtom::sum_density(const BoundKernel<K> &w)
+{
+  const double *const *x = atom->x;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const double w0 = w.w(0.0);
+  const double inv_thickness = domain->dimension == 2 ? 1.0 / thickness : 1.0;
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!(mask[i] & groupbit)) {
+      rhosum[i] = 0.0;
+      continue;
+    }
+    double sum = (rmass ? rmass[i] : mass[type[i]]) * w0;
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0];
+      const double dy = x[i][1] - x[j][1];
+      const double dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq < w.cutoff_sq) sum += (rmass ? rmass[j] : mass[type[j]]) * w.w(sqrt(rsq));
+    }
+    rhosum[i] = sum * inv_thickness;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double ComputePlantCellRhosumAtom::memory_usage()
+{
+  return (double) nmax * sizeof(double);
+}

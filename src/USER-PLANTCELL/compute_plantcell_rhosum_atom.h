@@ -1,0 +1,42 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(plantcell/rhosum/atom,ComputePlantCellRhosumAtom);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_PLANTCELL_RHOSUM_ATOM_H
+#define LMP_COMPUTE_PLANTCELL_RHOSUM_ATOM_H
+
+#include "compute.h"
+#include "plantcell_kernel.h"
+
+namespace LAMMPS_NS {
+
+class ComputePlantCellRhosumAtom : public Compute {
+ public:
+  ComputePlantCellRhosumAtom(class LAMMPS *, int, char **);
+  ~ComputePlantCellRhosumAtom() override;
+  void init() override;
+  void init_list(int, class NeighList *) override;
+  void compute_peratom() override;
+  double memory_usage() override;
+
+ private:
+  double h;                       // smoothing length (kernel support is 2h)
+  PlantCell::KernelKind kernel;
+  double thickness;               // 2-D slab thickness the areal sum is divided by
+  int nmax;
+  double *rhosum;
+  class NeighList *list;
+
+  template <class K> void sum_density(const PlantCell::BoundKernel<K> &);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

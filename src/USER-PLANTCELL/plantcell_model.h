@@ -1,0 +1,43 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-PLANTCELL: the narrow interfaces through which the package's styles talk to each other.
+
+   compute plantcell/cell and fix plantcell/drying find the pair, bond and angle styles by these
+   interfaces (dynamic_cast on force->pair / force->bond / force->angle, or on a hybrid sub-style),
+   never by their concrete classes. Calls happen at setup or once per evaluation, never per pair.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PLANTCELL_MODEL_H
+#define LMP_PLANTCELL_MODEL_H
+
+namespace PlantCell {
+
+// pair_style plantcell/sph: the cell fluid and its coupling to the walls
+class FluidModel {
+ public:
+  virtual ~FluidModel() = default;
+  // out-of-plane slab thickness T of the 2-D model (distance units); masses are slab masses
+  virtual double slab_thickness() const = 0;
+  virtual void set_slab_thickness(double thickness) = 0;
+  // smoothing length h; every kernel has support 2h
+  virtual double smoothing_length() const = 0;
+  // per-atom pressure (pressure units) of the last force evaluation, indexed like atom->x
+  virtual const double *pressure() const = 0;
+  // reference density rho0 of an atom type (mass/volume)
+  virtual double reference_density(int type) const = 0;
+};
+
+// bond_style plantcell/wall: wall stretching; the drying fix changes the rest state through this
+class WallModel {
+ public:
+  virtual ~WallModel() = default;
+  // rest length of every wall bond = factor * its initial rest length (wall contraction)
+  virtual void set_rest_length_factor(double factor) = 0;
+  virtual double rest_length_factor() const = 0;
+  // stiffness of every wall bond = factor * its initial stiffness (wall stiffening)
+  virtual void set_stiffness_factor(double factor) = 0;
+  virtual double stiffness_factor() const = 0;
+};
+
+}    // namespace PlantCell
+
+#endif

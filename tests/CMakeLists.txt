@@ -1,0 +1,47 @@
+# USER-PLANTCELL tests (GoogleTest under CTest). Every tests/<label>/test_*.cpp is one program;
+# the folder is its CTest label:
+#   unit     pure physics pieces (kernels, equations of state, wall laws, polygon metrics)
+#   physics  LAMMPS runs through the library interface that assert physics
+#   mpi      the same programs under mpirun -np 2 (1 and 2 ranks must agree)
+#   slow     long physics runs (skipped by the quick subset: ctest -LE slow)
+# tests/mpi/*.cpp also run serially, so every MPI comparison has its 1-rank reference.
+find_package(GTest REQUIRED)
+if(NOT TARGET GTest::gmock)
+  message(FATAL_ERROR "GoogleMock not found: install the Debian package libgmock-dev")
+endif()
+find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
+
+add_library(plantcell_testlib STATIC common/plantcell_test.cpp common/test_main.cpp)
+target_include_directories(plantcell_testlib PUBLIC common)
+target_link_libraries(plantcell_testlib PUBLIC lammps GTest::gtest GTest::gmock MPI::MPI_CXX)
+get_target_property(_lmp_src lammps SOURCE_DIR)
+target_include_directories(plantcell_testlib PUBLIC ${LAMMPS_ROOT}/src ${CMAKE_SOURCE_DIR}/src/USER-PLANTCELL)
+target_compile_definitions(plantcell_testlib PUBLIC PLANTCELL_LAMMPS_VERSION=${PLANTCELL_LAMMPS_VERSION}
+  PLANTCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PLANTCELL_LMP="$<TARGET_FILE:lmp>")
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(plantcell_testlib PUBLIC Eigen3::Eigen)
+
+set(PLANTCELL_MPIRUN ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 2)
+
+foreach(label unit physics mpi slow)
+  file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/test_*.cpp)
+  foreach(src ${_tests})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE plantcell_testlib)
+    add_test(NAME ${label}:${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(${label}:${name} PROPERTIES LABELS ${label})
+    if(label STREQUAL "mpi")
+      add_test(NAME mpi:${name}:np2 COMMAND ${PLANTCELL_MPIRUN} $<TARGET_FILE:${name}>
+               WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties(mpi:${name}:np2 PROPERTIES LABELS mpi PROCESSORS 2)
+    endif()
+  endforeach()
+endforeach()
+
+# the package's sources against the headers of current LAMMPS releases (Debian's newer suites):
+# compiles every plantcell_compat.h branch; skipped where the source cannot be fetched
+foreach(suite trixie sid)
+  add_test(NAME compat:lammps-${suite} COMMAND ${CMAKE_SOURCE_DIR}/tools/check-lammps-api.sh --debian ${suite})
+  set_tests_properties(compat:lammps-${suite} PROPERTIES LABELS compat SKIP_RETURN_CODE 77)
+endforeach()
