@@ -14,9 +14,11 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "force.h"
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "pair.h"
 #include "plantcell_compat.h"
 #include "update.h"
 
@@ -73,7 +75,9 @@ void ComputePlantCellRhosumAtom::init()
 {
   // the list radius includes the skin, as LAMMPS's own custom-cutoff lists do
   const double list_cutoff = KERNEL_SUPPORT * h + neighbor->skin;
-  const double ghost_cutoff = comm->get_comm_cutoff();
+  // what the ghost cutoff will be (comm->init() has not run yet when computes are initialised)
+  double ghost_cutoff = comm->cutghostuser;
+  if (force->pair) ghost_cutoff = MAX(ghost_cutoff, force->pair->cutforce + neighbor->skin);
   if (list_cutoff > ghost_cutoff)
     error->all(FLERR,
                "Compute plantcell/rhosum/atom: kernel support 2h = {} plus skin {} exceeds the "
