@@ -1,7 +1,8 @@
 /* -*- c++ -*- ----------------------------------------------------------
    USER-PLANTCELL: the narrow interfaces through which the package's styles talk to each other.
 
-   compute plantcell/cell and fix plantcell/drying find the pair, bond and angle styles by these
+   compute plantcell/cell and fix plantcell/drying (and the pair style, for the time-step check)
+   find the pair, bond and angle styles by these
    interfaces (dynamic_cast on force->pair / force->bond / force->angle, or on a hybrid sub-style),
    never by their concrete classes. Calls happen at setup or once per evaluation, never per pair.
 ------------------------------------------------------------------------- */
@@ -36,6 +37,16 @@ class WallModel {
   // stiffness of every wall bond = factor * its initial stiffness (wall stiffening)
   virtual void set_stiffness_factor(double factor) = 0;
   virtual double stiffness_factor() const = 0;
+  // largest stable explicit time step of the wall springs, over all ranks (collective call)
+  virtual double timestep_limit() = 0;
+};
+
+// angle_style plantcell/bend: wall bending
+class BendingModel {
+ public:
+  virtual ~BendingModel() = default;
+  // largest stable explicit time step of the bending springs, over all ranks (collective call)
+  virtual double timestep_limit() = 0;
 };
 
 }    // namespace PlantCell
