@@ -5,16 +5,20 @@
 #   mpi      the same programs under mpirun -np 2 (1 and 2 ranks must agree)
 #   slow     long physics runs (skipped by the quick subset: ctest -LE slow)
 # tests/mpi/*.cpp also run serially, so every MPI comparison has its 1-rank reference.
-find_package(GTest REQUIRED)
-if(NOT TARGET GTest::gmock)
-  message(FATAL_ERROR "GoogleMock not found: install the Debian package libgmock-dev")
+find_package(GTest QUIET)
+if(NOT GTest_FOUND OR NOT TARGET GTest::gmock)
+  message(FATAL_ERROR "GoogleTest/GoogleMock not found: install the Debian packages libgtest-dev "
+                      "and libgmock-dev (tools/install-deps.sh does), or configure with "
+                      "-D PLANTCELL_TESTS=off")
 endif()
-find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
+find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
+if(NOT MPIEXEC_EXECUTABLE)
+  message(FATAL_ERROR "mpirun not found: install the Debian package openmpi-bin")
+endif()
 
 add_library(plantcell_testlib STATIC common/plantcell_test.cpp common/test_main.cpp)
 target_include_directories(plantcell_testlib PUBLIC common)
 target_link_libraries(plantcell_testlib PUBLIC lammps GTest::gtest GTest::gmock MPI::MPI_CXX)
-get_target_property(_lmp_src lammps SOURCE_DIR)
 target_include_directories(plantcell_testlib PUBLIC ${LAMMPS_ROOT}/src ${CMAKE_SOURCE_DIR}/src/USER-PLANTCELL)
 target_compile_definitions(plantcell_testlib PUBLIC PLANTCELL_LAMMPS_VERSION=${PLANTCELL_LAMMPS_VERSION}
   PLANTCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PLANTCELL_LMP="$<TARGET_FILE:lmp>")
