@@ -5,6 +5,8 @@
    find the pair, bond and angle styles by these
    interfaces (dynamic_cast on force->pair / force->bond / force->angle, or on a hybrid sub-style),
    never by their concrete classes. Calls happen at setup or once per evaluation, never per pair.
+   The interfaces have protected non-virtual destructors: the styles are deleted by LAMMPS through
+   their LAMMPS base classes (whose destructors are noexcept(false) in current LAMMPS).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PLANTCELL_MODEL_H
@@ -14,8 +16,10 @@ namespace PlantCell {
 
 // pair_style plantcell/sph: the cell fluid and its coupling to the walls
 class FluidModel {
+ protected:
+  ~FluidModel() = default;    // not deleted through the interface
+
  public:
-  virtual ~FluidModel() = default;
   // out-of-plane slab thickness T of the 2-D model (distance units); masses are slab masses
   virtual double slab_thickness() const = 0;
   virtual void set_slab_thickness(double thickness) = 0;
@@ -29,8 +33,10 @@ class FluidModel {
 
 // bond_style plantcell/wall: wall stretching; the drying fix changes the rest state through this
 class WallModel {
+ protected:
+  ~WallModel() = default;    // not deleted through the interface
+
  public:
-  virtual ~WallModel() = default;
   // rest length of every wall bond = factor * its initial rest length (wall contraction)
   virtual void set_rest_length_factor(double factor) = 0;
   virtual double rest_length_factor() const = 0;
@@ -43,8 +49,10 @@ class WallModel {
 
 // angle_style plantcell/bend: wall bending
 class BendingModel {
+ protected:
+  ~BendingModel() = default;    // not deleted through the interface
+
  public:
-  virtual ~BendingModel() = default;
   // largest stable explicit time step of the bending springs, over all ranks (collective call)
   virtual double timestep_limit() = 0;
 };
