@@ -1,0 +1,469 @@
+/* ----------------------------------------------------------------------
+   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+
+   bond_style plantcell/wall: stretching of the DEM cell wall, a linear spring plus a dashpot
+   along the bond (laws in plantcell_wall.h):
+     F_i = [-k (r - l0) - gamma ((v_i - v_j) . e)] e,   E = 1/2 k (r - l0)^2
+   k given (k_s) or from the wall modulus, k = E_w t T / l_ref; l_ref given (rest) or the bond's
+   initial length / prestretch. The drying fix scales all rest lengths and stiffnesses through
+   PlantCell::WallModel: l0 = rest_factor l_ref, k = stiffness_factor k_ref.
+   The initial length of every bond is stored per atom (PlantCell::ReferenceStore), taken once
+   when the bond is first seen, and kept by restart and data files.
+------------------------------------------------------------------------- */
+
+#include "bond_plantcell_wall.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neighbor.h"
+#include "plantcell_compat.h"
+#include "plantcell_reference.h"
+#include "plantcell_wall.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+using namespace PlantCell;
+
+static const char *const COEFF_SYNTAX =
+    "'bond_coeff N k_s <k_s> | modulus <E_w> <t> <T>  [rest <l0>|geometry] [prestretch <lambda>] "
+    "[damping <gamma>]'";
+
+/* ---------------------------------------------------------------------- */
+
+BondPlantCellWall::BondPlantCellWall(LAMMPS *lmp) :
+    Bond(lmp), k_direct(nullptr), modulus(nullptr), thickness(nullptr), depth(nullptr),
+    modulus_area(nullptr), rest(nullptr), prestretch(nullptr), gamma(nullptr), rest_factor(1.0),
+    stiff_factor(1.0), damped(false), reference_ready(false), max_length(nullptr)
+{
+  writedata = 1;
+  reinitflag = 0;
+  store = new ReferenceStore(lmp, "PLANTCELL_WALL_REST", "plantcell_wall", "Bond plantcell/wall",
+                             1, 1);
+}
+
+/* ---------------------------------------------------------------------- */
+
+BondPlantCellWall::~BondPlantCellWall()
+{
+  delete store;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(k_direct);
+    memory->destroy(modulus);
+    memory->destroy(thickness);
+    memory->destroy(depth);
+    memory->destroy(modulus_area);
+    memory->destroy(rest);
+    memory->destroy(prestretch);
+    memory->destroy(gamma);
+    memory->destroy(max_length);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::allocate()
+{
+  allocated = 1;
+  const int n = atom->nbondtypes + 1;
+  memory->create(setflag, n, "bond:setflag");
+  memory->create(k_direct, n, "bond:k_direct");
+  memory->create(modulus, n, "bond:modulus");
+  memory->create(thickness, n, "bond:thickness");
+  memory->create(depth, n, "bond:depth");
+  memory->create(modulus_area, n, "bond:modulus_area");
+  memory->create(rest, n, "bond:rest");
+  memory->create(prestretch, n, "bond:prestretch");
+  memory->create(gamma, n, "bond:gamma");
+  memory->create(max_length, n, "bond:max_length");
+  for (int i = 0; i < n; i++) {
+    setflag[i] = 0;
+    modulus[i] = thickness[i] = depth[i] = modulus_area[i] = rest[i] = gamma[i] = 0.0;
+    k_direct[i] = max_length[i] = 0.0;
+    prestretch[i] = 1.0;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::coeff(int narg, char **arg)
+{
+  if (narg < 3) error->all(FLERR, "Bond plantcell/wall: expected {}", COEFF_SYNTAX);
+  if (!allocated) allocate();
+  int ilo, ihi;
+  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
+
+  double k_one = 0.0, e_one = 0.0, t_one = 0.0, depth_one = 0.0;
+  int iarg;
+  if (strcmp(arg[1], "k_s") == 0) {
+    k_one = utils::numeric(FLERR, arg[2], false, lmp);
+    if (k_one <= 0.0) error->all(FLERR, "Bond plantcell/wall: k_s = {} must be > 0", arg[2]);
+    iarg = 3;
+  } else if (strcmp(arg[1], "modulus") == 0) {
+    if (narg < 5)
+      error->all(FLERR, "Bond plantcell/wall: 'modulus' needs E_w t T; expected {}", COEFF_SYNTAX);
+    e_one = utils::numeric(FLERR, arg[2], false, lmp);
+    t_one = utils::numeric(FLERR, arg[3], false, lmp);
+    depth_one = utils::numeric(FLERR, arg[4], false, lmp);
+    if (e_one <= 0.0) error->all(FLERR, "Bond plantcell/wall: E_w = {} must be > 0", arg[2]);
+    if (t_one <= 0.0) error->all(FLERR, "Bond plantcell/wall: wall thickness t = {} must be > 0", arg[3]);
+    if (depth_one <= 0.0)
+      error->all(FLERR, "Bond plantcell/wall: out-of-plane thickness T = {} must be > 0", arg[4]);
+    iarg = 5;
+  } else
+    error->all(FLERR, "Bond plantcell/wall: unknown stiffness '{}' (k_s or modulus); expected {}",
+               arg[1], COEFF_SYNTAX);
+
+  double rest_one = 0.0, lambda_one = 1.0, gamma_one = 0.0;
+  bool lambda_set = false;
+  while (iarg < narg) {
+    if (iarg + 2 > narg)
+      error->all(FLERR, "Bond plantcell/wall: keyword '{}' needs a value", arg[iarg]);
+    if (strcmp(arg[iarg], "rest") == 0) {
+      if (strcmp(arg[iarg + 1], "geometry") == 0)
+        rest_one = 0.0;
+      else {
+        rest_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        if (rest_one <= 0.0)
+          error->all(FLERR, "Bond plantcell/wall: rest length {} must be > 0 (or 'geometry')",
+                     arg[iarg + 1]);
+      }
+    } else if (strcmp(arg[iarg], "prestretch") == 0) {
+      lambda_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (lambda_one <= 0.0)
+        error->all(FLERR, "Bond plantcell/wall: prestretch {} must be > 0", arg[iarg + 1]);
+      lambda_set = true;
+    } else if (strcmp(arg[iarg], "damping") == 0) {
+      gamma_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (gamma_one < 0.0)
+        error->all(FLERR, "Bond plantcell/wall: damping {} must be >= 0", arg[iarg + 1]);
+    } else
+      error->all(FLERR, "Bond plantcell/wall: unknown keyword '{}'; expected {}", arg[iarg],
+                 COEFF_SYNTAX);
+    iarg += 2;
+  }
+  if (lambda_set && rest_one > 0.0)
+    error->all(FLERR, "Bond plantcell/wall: prestretch applies to 'rest geometry' only");
+
+  for (int i = ilo; i <= ihi; i++) {
+    k_direct[i] = k_one;
+    modulus[i] = e_one;
+    thickness[i] = t_one;
+    depth[i] = depth_one;
+    modulus_area[i] = e_one > 0.0 ? stretching_stiffness(e_one, t_one, depth_one, 1.0) : 0.0;
+    rest[i] = rest_one;
+    prestretch[i] = lambda_one;
+    gamma[i] = gamma_one;
+    setflag[i] = 1;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::init_style()
+{
+  if (atom->molecular != Atom::MOLECULAR)
+    error->all(FLERR, "Bond plantcell/wall needs an atom style with per-atom bond lists "
+                      "(e.g. atom_style hybrid angle sph), not a molecule template");
+  damped = false;
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    if (setflag[i] && gamma[i] > 0.0) damped = true;
+  if (damped && !comm->ghost_velocity)
+    error->all(FLERR, "Bond plantcell/wall: the dashpot (damping > 0) needs ghost-atom "
+                      "velocities; add 'comm_modify vel yes'");
+  store->attach(MAX(1, atom->bond_per_atom));
+  reference_ready = false;
+}
+
+/* ----------------------------------------------------------------------
+   store the initial length of every local bond of this style that has none yet (collective)
+------------------------------------------------------------------------- */
+
+void BondPlantCellWall::ensure_reference()
+{
+  if (reference_ready) return;
+  if (!store->attached()) store->attach(MAX(1, atom->bond_per_atom));
+
+  const int nlocal = atom->nlocal;
+  std::vector<int> owners;
+  std::vector<tagint> partners;
+  for (int i = 0; i < nlocal; i++)
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      const int type = atom->bond_type[i][m];
+      if (type <= 0 || !setflag[type]) continue;
+      const tagint partner = atom->bond_atom[i][m];
+      if (store->find(i, &partner)) continue;
+      owners.push_back(i);
+      partners.push_back(partner);
+    }
+  const auto found = fetch_atoms(lmp, partners, "Bond plantcell/wall");
+  double **x = atom->x;
+  for (size_t n = 0; n < owners.size(); n++) {
+    const int i = owners[n];
+    double dx = x[i][0] - found[n].x[0];
+    double dy = x[i][1] - found[n].x[1];
+    double dz = x[i][2] - found[n].x[2];
+    PlantCellCompat::minimum_image(domain, dx, dy, dz);
+    const double length = sqrt(dx * dx + dy * dy + dz * dz);
+    if (length <= 0.0)
+      error->one(FLERR, "Bond plantcell/wall: atoms {} and {} coincide; no initial length",
+                 atom->tag[i], partners[n]);
+    store->insert(i, &partners[n])[0] = length;
+  }
+
+  // longest initial length per type, for equilibrium_distance()
+  const int ntypes = atom->nbondtypes;
+  std::vector<double> longest(ntypes + 1, 0.0);
+  for (int i = 0; i < nlocal; i++)
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      const int type = atom->bond_type[i][m];
+      if (type <= 0 || !setflag[type]) continue;
+      const tagint partner = atom->bond_atom[i][m];
+      longest[type] = MAX(longest[type], store->find(i, &partner)[0]);
+    }
+  MPI_Allreduce(longest.data(), max_length, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  reference_ready = true;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::reference(int type, int owner, tagint partner, double &l_ref,
+                                  double &k_ref) const
+{
+  if (rest[type] > 0.0)
+    l_ref = rest[type];
+  else {
+    const double *initial = store->find(owner, &partner);
+    if (!initial)
+      error->one(FLERR, "Bond plantcell/wall: bond {}-{} has no stored initial length",
+                 atom->tag[owner], partner);
+    l_ref = initial[0] / prestretch[type];
+  }
+  k_ref = k_direct[type] + modulus_area[type] / l_ref;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  ensure_reference();
+  if (damped)
+    eval<true>(eflag, vflag);
+  else
+    eval<false>(eflag, vflag);
+}
+
+template <bool DAMPED> void BondPlantCellWall::eval(int eflag, int /*vflag*/)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const tagint *tag = atom->tag;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  double ebond = 0.0;
+
+  for (int n = 0; n < nbondlist; n++) {
+    // the bond list's first atom is owned and stores the bond (NTopoBond*)
+    const int i1 = bondlist[n][0];
+    const int i2 = bondlist[n][1];
+    const int type = bondlist[n][2];
+
+    const double delx = x[i1][0] - x[i2][0];
+    const double dely = x[i1][1] - x[i2][1];
+    const double delz = x[i1][2] - x[i2][2];
+    const double r = sqrt(delx * delx + dely * dely + delz * delz);
+
+    double l_ref, k_ref;
+    reference(type, i1, tag[i2], l_ref, k_ref);
+    const double l0 = rest_factor * l_ref;
+    const double k = stiff_factor * k_ref;
+
+    double fr = spring_force(k, l0, r);
+    if (DAMPED) {
+      const double vn = ((v[i1][0] - v[i2][0]) * delx + (v[i1][1] - v[i2][1]) * dely +
+                         (v[i1][2] - v[i2][2]) * delz) / r;
+      fr += dashpot_force(gamma[type], vn);
+    }
+    const double fbond = r > 0.0 ? fr / r : 0.0;
+    if (eflag) ebond = spring_energy(k, l0, r);
+
+    if (newton_bond || i1 < nlocal) {
+      f[i1][0] += delx * fbond;
+      f[i1][1] += dely * fbond;
+      f[i1][2] += delz * fbond;
+    }
+    if (newton_bond || i2 < nlocal) {
+      f[i2][0] -= delx * fbond;
+      f[i2][1] -= dely * fbond;
+      f[i2][2] -= delz * fbond;
+    }
+    if (evflag) ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   energy of the spring; fforce includes the dashpot (the whole bond force / r)
+------------------------------------------------------------------------- */
+
+double BondPlantCellWall::single(int type, double rsq, int i, int j, double &fforce)
+{
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  // the entry is at an owned atom that stores the bond
+  int owner = i, partner = j;
+  if (rest[type] <= 0.0 && (i >= nlocal || !store->find(i, &tag[j]))) {
+    owner = j;
+    partner = i;
+  }
+  double l_ref, k_ref;
+  reference(type, owner, tag[partner], l_ref, k_ref);
+  const double l0 = rest_factor * l_ref;
+  const double k = stiff_factor * k_ref;
+  const double r = sqrt(rsq);
+  double fr = spring_force(k, l0, r);
+  if (gamma[type] > 0.0 && r > 0.0) {
+    double **x = atom->x;
+    double **v = atom->v;
+    double delx = x[i][0] - x[j][0];
+    double dely = x[i][1] - x[j][1];
+    double delz = x[i][2] - x[j][2];
+    PlantCellCompat::minimum_image(domain, delx, dely, delz);
+    const double vn = ((v[i][0] - v[j][0]) * delx + (v[i][1] - v[j][1]) * dely +
+                       (v[i][2] - v[j][2]) * delz) / r;
+    fr += dashpot_force(gamma[type], vn);
+  }
+  fforce = r > 0.0 ? fr / r : 0.0;
+  return spring_energy(k, l0, r);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double BondPlantCellWall::equilibrium_distance(int type)
+{
+  // with `rest geometry`: the longest rest length once the initial lengths are known, else 0
+  if (rest[type] > 0.0) return rest_factor * rest[type];
+  return rest_factor * max_length[type] / prestretch[type];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::set_rest_length_factor(double factor)
+{
+  if (factor <= 0.0)
+    error->all(FLERR, "Bond plantcell/wall: rest-length factor {} must be > 0", factor);
+  rest_factor = factor;
+}
+
+void BondPlantCellWall::set_stiffness_factor(double factor)
+{
+  if (factor <= 0.0)
+    error->all(FLERR, "Bond plantcell/wall: stiffness factor {} must be > 0", factor);
+  stiff_factor = factor;
+}
+
+/* ----------------------------------------------------------------------
+   smallest stable time step over all wall bonds (collective); may be called before init_style()
+   and before the bond list exists: it walks the per-atom bond lists
+------------------------------------------------------------------------- */
+
+double BondPlantCellWall::timestep_limit()
+{
+  if (!allocated) error->all(FLERR, "Bond plantcell/wall: coefficients are not set");
+  ensure_reference();
+  std::vector<int> owners;
+  std::vector<tagint> partners;
+  std::vector<int> types;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      const int type = atom->bond_type[i][m];
+      if (type <= 0 || !setflag[type]) continue;
+      owners.push_back(i);
+      partners.push_back(atom->bond_atom[i][m]);
+      types.push_back(type);
+    }
+  const auto found = fetch_atoms(lmp, partners, "Bond plantcell/wall");
+  double dt = std::numeric_limits<double>::infinity();
+  for (size_t n = 0; n < owners.size(); n++) {
+    double l_ref, k_ref;
+    reference(types[n], owners[n], partners[n], l_ref, k_ref);
+    const double mi = atom_mass(lmp, owners[n]);
+    const double mj = found[n].mass;
+    dt = MIN(dt, spring_timestep(stiff_factor * k_ref, mi, mj));
+    if (gamma[types[n]] > 0.0) dt = MIN(dt, dashpot_timestep(gamma[types[n]], mi, mj));
+  }
+  double dt_all;
+  MPI_Allreduce(&dt, &dt_all, 1, MPI_DOUBLE, MPI_MIN, world);
+  return dt_all;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::write_restart(FILE *fp)
+{
+  const int n = atom->nbondtypes;
+  for (double *a : {k_direct, modulus, thickness, depth, rest, prestretch, gamma})
+    fwrite(&a[1], sizeof(double), n, fp);
+}
+
+void BondPlantCellWall::read_restart(FILE *fp)
+{
+  allocate();
+  const int n = atom->nbondtypes;
+  for (double *a : {k_direct, modulus, thickness, depth, rest, prestretch, gamma}) {
+    if (comm->me == 0) utils::sfread(FLERR, &a[1], sizeof(double), n, fp, nullptr, error);
+    MPI_Bcast(&a[1], n, MPI_DOUBLE, 0, world);
+  }
+  for (int i = 1; i <= n; i++) {
+    modulus_area[i] = modulus[i] > 0.0 ? stretching_stiffness(modulus[i], thickness[i], depth[i], 1.0) : 0.0;
+    setflag[i] = 1;
+  }
+}
+
+void BondPlantCellWall::write_restart_settings(FILE *fp)
+{
+  fwrite(&rest_factor, sizeof(double), 1, fp);
+  fwrite(&stiff_factor, sizeof(double), 1, fp);
+}
+
+void BondPlantCellWall::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &rest_factor, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &stiff_factor, sizeof(double), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&rest_factor, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&stiff_factor, 1, MPI_DOUBLE, 0, world);
+}
+
+/* ----------------------------------------------------------------------
+   Bond Coeffs lines, read back by coeff(); the initial lengths are in the section of the
+   storage fix, the drying factors are not kept (restart files keep them)
+------------------------------------------------------------------------- */
+
+void BondPlantCellWall::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    std::string line = std::to_string(i);
+    if (modulus[i] > 0.0)
+      line += fmt::format(" modulus {} {} {}", modulus[i], thickness[i], depth[i]);
+    else
+      line += fmt::format(" k_s {}", k_direct[i]);
+    if (rest[i] > 0.0)
+      line += fmt::format(" rest {}", rest[i]);
+    else
+      line += fmt::format(" rest geometry prestretch {}", prestretch[i]);
+    line += fmt::format(" damping {}\n", gamma[i]);
+    fputs(line.c_str(), fp);
+  }
+}

@@ -1,0 +1,72 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+------------------------------------------------------------------------- */
+
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(plantcell/wall,BondPlantCellWall);
+// clang-format on
+#else
+
+#ifndef LMP_BOND_PLANTCELL_WALL_H
+#define LMP_BOND_PLANTCELL_WALL_H
+
+#include "bond.h"
+#include "plantcell_model.h"
+
+namespace PlantCell {
+class ReferenceStore;
+}
+
+namespace LAMMPS_NS {
+
+class BondPlantCellWall : public Bond, public PlantCell::WallModel {
+ public:
+  BondPlantCellWall(class LAMMPS *);
+  ~BondPlantCellWall() override;
+  void compute(int, int) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double equilibrium_distance(int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  double single(int, double, int, int, double &) override;
+
+  // PlantCell::WallModel
+  void set_rest_length_factor(double factor) override;
+  double rest_length_factor() const override { return rest_factor; }
+  void set_stiffness_factor(double factor) override;
+  double stiffness_factor() const override { return stiff_factor; }
+  double timestep_limit() override;
+
+ private:
+  // per bond type; the stiffness is k_direct + modulus_area / l_ref (one of the two is zero)
+  double *k_direct;        // k_s given directly (force/distance), 0 with `modulus`
+  double *modulus;         // E_w (pressure), 0 with `k_s`
+  double *thickness;       // wall thickness t (distance)
+  double *depth;           // out-of-plane thickness T (distance)
+  double *modulus_area;    // E_w t T (force)
+  double *rest;            // rest length given (distance); 0: from the initial geometry
+  double *prestretch;      // lambda: rest length = initial length / lambda
+  double *gamma;           // dashpot coefficient (force time/distance)
+
+  double rest_factor, stiff_factor;    // drying: l0 = rest_factor l_ref, k = stiff_factor k_ref
+  bool damped;                         // some type has gamma > 0
+  bool reference_ready;                // every local bond has its initial length stored
+  double *max_length;                  // longest initial length per type (all ranks)
+  PlantCell::ReferenceStore *store;    // initial length of every bond, per atom
+
+  void allocate();
+  void ensure_reference();
+  // reference rest length and stiffness of a bond of `type` stored at local atom `owner`
+  void reference(int type, int owner, tagint partner, double &l_ref, double &k_ref) const;
+  template <bool DAMPED> void eval(int eflag, int vflag);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,159 @@
+/* ----------------------------------------------------------------------
+   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+
+   Per-atom reference state of the wall styles and the fetch of atoms by ID (see the header).
+------------------------------------------------------------------------- */
+
+#include "plantcell_reference.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix.h"
+#include "modify.h"
+
+#include <climits>
+
+using namespace LAMMPS_NS;
+using namespace PlantCell;
+
+/* ---------------------------------------------------------------------- */
+
+ReferenceStore::ReferenceStore(LAMMPS *lmp, const std::string &fix_id, const std::string &name,
+                               const std::string &style, int nkeys, int nvalues) :
+    Pointers(lmp), fix_id(fix_id), name(name), style(style), nkeys(nkeys), nvalues(nvalues),
+    nentries(0), key_index(-1), value_index(-1)
+{
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::string ReferenceStore::fix_command(int n) const
+{
+  return fmt::format("fix {} all property/atom i2_{}_key {} d2_{}_value {}", fix_id, name,
+                     n * nkeys, name, n * nvalues);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ReferenceStore::attach(int n)
+{
+  if (atom->map_tag_max > INT_MAX)
+    error->all(FLERR, "{}: atom IDs above {} are not supported (reference keys are int)", style,
+               INT_MAX);
+  if (modify->find_fix(fix_id) < 0) modify->add_fix(fix_command(n).substr(4));
+
+  int flag, kcols, vcols;
+  const int ki = atom->find_custom((name + "_key").c_str(), flag, kcols);
+  const bool key_ok = ki >= 0 && flag == 0 && kcols > 0 && kcols % nkeys == 0;
+  const int vi = atom->find_custom((name + "_value").c_str(), flag, vcols);
+  const bool value_ok = vi >= 0 && flag == 1 && key_ok && vcols == kcols / nkeys * nvalues;
+  if (!value_ok)
+    error->all(FLERR,
+               "{}: fix {} does not hold the per-atom reference arrays of this style; create it "
+               "as '{}' (or let the style create it)",
+               style, fix_id, fix_command(n));
+  key_index = ki;
+  value_index = vi;
+  nentries = kcols / nkeys;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int **ReferenceStore::atom_keys() const
+{
+  return atom->iarray[key_index];
+}
+
+double **ReferenceStore::atom_values() const
+{
+  return atom->darray[value_index];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double *ReferenceStore::insert(int i, const tagint *keys)
+{
+  int *k = atom_keys()[i];
+  for (int e = 0; e < nentries; e++, k += nkeys) {
+    if (k[0] != 0) continue;
+    for (int n = 0; n < nkeys; n++) k[n] = (int) keys[n];
+    return atom_values()[i] + e * nvalues;
+  }
+  error->one(FLERR,
+             "{}: atom {} needs more than {} reference entries; the per-atom storage fix {} was "
+             "created for fewer bonds/angles per atom",
+             style, atom->tag[i], nentries, fix_id);
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PlantCell::atom_mass(LAMMPS *lmp, int i)
+{
+  Atom *atom = lmp->atom;
+  return atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+}
+
+/* ---------------------------------------------------------------------- */
+
+namespace {
+
+// one ring record: ID, found flag, position, mass
+struct RingRecord {
+  double tag, found, x[3], mass;
+};
+
+struct RingContext {
+  LAMMPS *lmp;
+};
+
+void fill_owned(int n, char *buf, void *ptr)
+{
+  LAMMPS *lmp = static_cast<RingContext *>(ptr)->lmp;
+  Atom *atom = lmp->atom;
+  auto *rec = reinterpret_cast<RingRecord *>(buf);
+  for (int r = 0; r < n; r++) {
+    if (rec[r].found != 0.0) continue;
+    const int j = atom->map((tagint) rec[r].tag);
+    if (j < 0 || j >= atom->nlocal) continue;
+    rec[r].found = 1.0;
+    for (int d = 0; d < 3; d++) rec[r].x[d] = atom->x[j][d];
+    rec[r].mass = atom_mass(lmp, j);
+  }
+}
+
+}    // namespace
+
+std::vector<AtomRecord> PlantCell::fetch_atoms(LAMMPS *lmp, const std::vector<tagint> &tags,
+                                               const std::string &style)
+{
+  Atom *atom = lmp->atom;
+  std::vector<AtomRecord> out(tags.size());
+  std::vector<RingRecord> missing;
+  std::vector<size_t> where;
+  for (size_t n = 0; n < tags.size(); n++) {
+    const int j = atom->map(tags[n]);
+    if (j >= 0 && j < atom->nlocal) {
+      for (int d = 0; d < 3; d++) out[n].x[d] = atom->x[j][d];
+      out[n].mass = atom_mass(lmp, j);
+    } else {
+      missing.push_back({(double) tags[n], 0.0, {0.0, 0.0, 0.0}, 0.0});
+      where.push_back(n);
+    }
+  }
+  // collective: every rank takes part even with nothing missing (Comm::ring returns early
+  // everywhere when no rank has data)
+  RingContext context{lmp};
+  lmp->comm->ring((int) missing.size(), sizeof(RingRecord), missing.data(), 0, fill_owned,
+                  missing.data(), &context, 0);
+  for (size_t r = 0; r < missing.size(); r++) {
+    if (missing[r].found == 0.0)
+      lmp->error->one(FLERR, "{}: atom {} of a bond or angle does not exist (lost atom?)", style,
+                      (tagint) missing[r].tag);
+    AtomRecord &a = out[where[r]];
+    for (int d = 0; d < 3; d++) a.x[d] = missing[r].x[d];
+    a.mass = missing[r].mass;
+  }
+  return out;
+}

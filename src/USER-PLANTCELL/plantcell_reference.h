@@ -1,0 +1,78 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-PLANTCELL: per-bond / per-angle reference state (initial lengths, initial angles) of the
+   wall styles, kept per atom so that it migrates with the atoms, survives restarts and is written
+   to data files.
+
+   Storage: an internal fix property/atom with two per-atom arrays, `nentries` entries per atom:
+     i2_<name>_key    nkeys  ints per entry: atom IDs that identify the bond/angle (0 = empty)
+     d2_<name>_value  nvals doubles per entry
+   An entry lives at every owned atom that stores the bond/angle in its topology arrays (with
+   newton_bond on: the bond's first atom, the angle's centre atom; with newton_bond off: all its
+   atoms), so a lookup never needs ghost data. Entries are found by key, not by topology slot:
+   read_data may reorder the slots of an atom.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PLANTCELL_REFERENCE_H
+#define LMP_PLANTCELL_REFERENCE_H
+
+#include "lmptype.h"
+#include "pointers.h"
+
+#include <string>
+#include <vector>
+
+namespace PlantCell {
+
+class ReferenceStore : protected LAMMPS_NS::Pointers {
+ public:
+  // fix_id: ID of the internal fix property/atom; name: prefix of its per-atom arrays;
+  // style: the owning style's name, for messages
+  ReferenceStore(LAMMPS_NS::LAMMPS *lmp, const std::string &fix_id, const std::string &name,
+                 const std::string &style, int nkeys, int nvalues);
+
+  // find the fix (made by the user before read_data, or by an earlier attach) or create it with
+  // `nentries` entries per atom; idempotent. Call when the box exists (e.g. at init).
+  void attach(int nentries);
+  bool attached() const { return key_index >= 0; }
+  // the line that creates the storage fix (documented for read_data ... fix)
+  std::string fix_command(int nentries) const;
+
+  // values of the entry of local atom i with these keys, nullptr if none
+  const double *find(int i, const LAMMPS_NS::tagint *keys) const
+  {
+    const int *k = atom_keys()[i];
+    for (int e = 0; e < nentries; e++, k += nkeys) {
+      int n = 0;
+      while (n < nkeys && (LAMMPS_NS::tagint) k[n] == keys[n]) n++;
+      if (n == nkeys) return atom_values()[i] + e * nvalues;
+    }
+    return nullptr;
+  }
+  // new entry of local atom i (error if all entries are used); returns its values
+  double *insert(int i, const LAMMPS_NS::tagint *keys);
+
+ private:
+  std::string fix_id, name, style;
+  int nkeys, nvalues, nentries;
+  int key_index, value_index;    // indices of the custom arrays in atom->iarray / atom->darray
+  int **atom_keys() const;
+  double **atom_values() const;
+};
+
+// Position and mass of atoms by ID, wherever they are owned: collective over the world
+// communicator. Owned atoms answer locally, the others through one pass of a ring of the
+// (few) IDs missing on each rank, so it works before ghost atoms exist and never reads stale
+// ghosts. Positions are the owners' (wrapped) coordinates: use minimum-image displacements.
+struct AtomRecord {
+  double x[3];
+  double mass;
+};
+std::vector<AtomRecord> fetch_atoms(LAMMPS_NS::LAMMPS *lmp, const std::vector<LAMMPS_NS::tagint> &tags,
+                                    const std::string &style);
+
+// mass of local atom i (per-atom rmass if the atom style has it, else per-type mass)
+double atom_mass(LAMMPS_NS::LAMMPS *lmp, int i);
+
+}    // namespace PlantCell
+
+#endif
