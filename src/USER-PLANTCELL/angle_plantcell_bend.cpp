@@ -42,8 +42,7 @@ AnglePlantCellBend::AnglePlantCellBend(LAMMPS *lmp) :
     modulus_moment(nullptr), theta0(nullptr), reference_ready(false)
 {
   writedata = 1;
-  store = new ReferenceStore(lmp, "PLANTCELL_BEND_REST", "plantcell_bend", "Angle plantcell/bend",
-                             3, 2);
+  store = new ReferenceStore(lmp, ReferenceStore::ANGLE);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -152,7 +151,7 @@ void AnglePlantCellBend::init_style()
                       "(e.g. atom_style hybrid angle sph), not a molecule template");
   if (domain->dimension != 2)
     error->all(FLERR, "Angle plantcell/bend: the signed bending angle needs dimension 2");
-  store->attach(MAX(1, atom->angle_per_atom));
+  store->attach();
   reference_ready = false;
 }
 
@@ -163,7 +162,7 @@ void AnglePlantCellBend::init_style()
 void AnglePlantCellBend::ensure_reference()
 {
   if (reference_ready) return;
-  if (!store->attached()) store->attach(MAX(1, atom->angle_per_atom));
+  if (!store->attached()) store->attach();
 
   std::vector<int> owners;
   std::vector<tagint> keys;

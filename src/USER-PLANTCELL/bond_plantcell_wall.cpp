@@ -44,8 +44,7 @@ BondPlantCellWall::BondPlantCellWall(LAMMPS *lmp) :
 {
   writedata = 1;
   reinitflag = 0;
-  store = new ReferenceStore(lmp, "PLANTCELL_WALL_REST", "plantcell_wall", "Bond plantcell/wall",
-                             1, 1);
+  store = new ReferenceStore(lmp, ReferenceStore::BOND);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -178,7 +177,7 @@ void BondPlantCellWall::init_style()
   if (damped && !comm->ghost_velocity)
     error->all(FLERR, "Bond plantcell/wall: the dashpot (damping > 0) needs ghost-atom "
                       "velocities; add 'comm_modify vel yes'");
-  store->attach(MAX(1, atom->bond_per_atom));
+  store->attach();
   reference_ready = false;
 }
 
@@ -189,7 +188,7 @@ void BondPlantCellWall::init_style()
 void BondPlantCellWall::ensure_reference()
 {
   if (reference_ready) return;
-  if (!store->attached()) store->attach(MAX(1, atom->bond_per_atom));
+  if (!store->attached()) store->attach();
 
   const int nlocal = atom->nlocal;
   std::vector<int> owners;
@@ -411,6 +410,7 @@ double BondPlantCellWall::timestep_limit()
 
 void BondPlantCellWall::write_restart(FILE *fp)
 {
+  write_restart_settings(fp);
   const int n = atom->nbondtypes;
   for (double *a : {k_direct, modulus, thickness, depth, rest, prestretch, gamma})
     fwrite(&a[1], sizeof(double), n, fp);
@@ -418,6 +418,7 @@ void BondPlantCellWall::write_restart(FILE *fp)
 
 void BondPlantCellWall::read_restart(FILE *fp)
 {
+  read_restart_settings(fp);
   allocate();
   const int n = atom->nbondtypes;
   for (double *a : {k_direct, modulus, thickness, depth, rest, prestretch, gamma}) {

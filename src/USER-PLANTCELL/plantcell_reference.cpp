@@ -13,35 +13,41 @@
 #include "modify.h"
 
 #include <climits>
+#include <cstring>
 
 using namespace LAMMPS_NS;
 using namespace PlantCell;
 
 /* ---------------------------------------------------------------------- */
 
-ReferenceStore::ReferenceStore(LAMMPS *lmp, const std::string &fix_id, const std::string &name,
-                               const std::string &style, int nkeys, int nvalues) :
-    Pointers(lmp), fix_id(fix_id), name(name), style(style), nkeys(nkeys), nvalues(nvalues),
-    nentries(0), key_index(-1), value_index(-1)
+ReferenceStore::ReferenceStore(LAMMPS *lmp, Kind kind) :
+    Pointers(lmp), name(kind == BOND ? "plantcell_wall" : "plantcell_bend"),
+    style(kind == BOND ? "Bond plantcell/wall" : "Angle plantcell/bend"),
+    nkeys(kind == BOND ? 1 : 3), nvalues(kind == BOND ? 1 : 2), nentries(0), key_index(-1),
+    value_index(-1)
 {
 }
 
 /* ---------------------------------------------------------------------- */
 
-std::string ReferenceStore::fix_command(int n) const
+static const char *const FIX_ID = "PLANTCELL_REST";
+
+std::string ReferenceStore::fix_command(LAMMPS *lmp)
 {
-  return fmt::format("fix {} all property/atom i2_{}_key {} d2_{}_value {}", fix_id, name,
-                     n * nkeys, name, n * nvalues);
+  const int nb = MAX(1, lmp->atom->bond_per_atom), na = MAX(1, lmp->atom->angle_per_atom);
+  return fmt::format("fix {} all property/atom i2_plantcell_wall_key {} d2_plantcell_wall_value {} "
+                     "i2_plantcell_bend_key {} d2_plantcell_bend_value {}",
+                     FIX_ID, nb, nb, 3 * na, 2 * na);
 }
 
 /* ---------------------------------------------------------------------- */
 
-void ReferenceStore::attach(int n)
+void ReferenceStore::attach()
 {
   if (atom->map_tag_max > INT_MAX)
     error->all(FLERR, "{}: atom IDs above {} are not supported (reference keys are int)", style,
                INT_MAX);
-  if (modify->find_fix(fix_id) < 0) modify->add_fix(fix_command(n).substr(4));
+  if (modify->find_fix(FIX_ID) < 0) modify->add_fix(fix_command(lmp).substr(4));
 
   int flag, kcols, vcols;
   const int ki = atom->find_custom((name + "_key").c_str(), flag, kcols);
@@ -50,9 +56,9 @@ void ReferenceStore::attach(int n)
   const bool value_ok = vi >= 0 && flag == 1 && key_ok && vcols == kcols / nkeys * nvalues;
   if (!value_ok)
     error->all(FLERR,
-               "{}: fix {} does not hold the per-atom reference arrays of this style; create it "
-               "as '{}' (or let the style create it)",
-               style, fix_id, fix_command(n));
+               "{}: fix {} does not hold the per-atom reference arrays of the wall styles; "
+               "create it as '{}' (or let the styles create it)",
+               style, FIX_ID, fix_command(lmp));
   key_index = ki;
   value_index = vi;
   nentries = kcols / nkeys;
@@ -83,7 +89,7 @@ double *ReferenceStore::insert(int i, const tagint *keys)
   error->one(FLERR,
              "{}: atom {} needs more than {} reference entries; the per-atom storage fix {} was "
              "created for fewer bonds/angles per atom",
-             style, atom->tag[i], nentries, fix_id);
+             style, atom->tag[i], nentries, FIX_ID);
   return nullptr;
 }
 

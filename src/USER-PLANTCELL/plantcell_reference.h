@@ -3,9 +3,15 @@
    wall styles, kept per atom so that it migrates with the atoms, survives restarts and is written
    to data files.
 
-   Storage: an internal fix property/atom with two per-atom arrays, `nentries` entries per atom:
+   Storage: ONE internal fix property/atom, ID PLANTCELL_REST, shared by both wall styles (one
+   data-file section: LAMMPS 2021's read_data cannot read two fix sections in a row), with two
+   per-atom arrays per style, `nentries` entries per atom:
      i2_<name>_key    nkeys  ints per entry: atom IDs that identify the bond/angle (0 = empty)
      d2_<name>_value  nvals doubles per entry
+     bond plantcell/wall:  name plantcell_wall, key (partner), value (initial length);
+                           entries = bonds per atom
+     angle plantcell/bend: name plantcell_bend, key (atom1 atom2 atom3), values (initial angle,
+                           mean initial segment length); entries = angles per atom
    An entry lives at every owned atom that stores the bond/angle in its topology arrays (with
    newton_bond on: the bond's first atom, the angle's centre atom; with newton_bond off: all its
    atoms), so a lookup never needs ghost data. Entries are found by key, not by topology slot:
@@ -25,17 +31,15 @@ namespace PlantCell {
 
 class ReferenceStore : protected LAMMPS_NS::Pointers {
  public:
-  // fix_id: ID of the internal fix property/atom; name: prefix of its per-atom arrays;
-  // style: the owning style's name, for messages
-  ReferenceStore(LAMMPS_NS::LAMMPS *lmp, const std::string &fix_id, const std::string &name,
-                 const std::string &style, int nkeys, int nvalues);
+  enum Kind { BOND, ANGLE };
+  ReferenceStore(LAMMPS_NS::LAMMPS *lmp, Kind kind);
 
-  // find the fix (made by the user before read_data, or by an earlier attach) or create it with
-  // `nentries` entries per atom; idempotent. Call when the box exists (e.g. at init).
-  void attach(int nentries);
+  // find the fix (made by the user before read_data, or by the other style) or create it;
+  // idempotent. Call when the box exists (e.g. at init).
+  void attach();
   bool attached() const { return key_index >= 0; }
-  // the line that creates the storage fix (documented for read_data ... fix)
-  std::string fix_command(int nentries) const;
+  // the line that creates the storage fix for this box (documented for read_data ... fix)
+  static std::string fix_command(LAMMPS_NS::LAMMPS *lmp);
 
   // values of the entry of local atom i with these keys, nullptr if none
   const double *find(int i, const LAMMPS_NS::tagint *keys) const
@@ -52,7 +56,7 @@ class ReferenceStore : protected LAMMPS_NS::Pointers {
   double *insert(int i, const LAMMPS_NS::tagint *keys);
 
  private:
-  std::string fix_id, name, style;
+  std::string name, style;
   int nkeys, nvalues, nentries;
   int key_index, value_index;    // indices of the custom arrays in atom->iarray / atom->darray
   int **atom_keys() const;
