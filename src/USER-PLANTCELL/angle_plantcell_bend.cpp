@@ -113,21 +113,20 @@ void AnglePlantCellBend::coeff(int narg, char **arg)
 
   double theta_one = -1.0;
   while (iarg < narg) {
-    if (iarg + 2 > narg)
-      error->all(FLERR, "Angle plantcell/bend: keyword '{}' needs a value", arg[iarg]);
-    if (strcmp(arg[iarg], "rest") == 0) {
-      if (strcmp(arg[iarg + 1], "geometry") == 0)
-        theta_one = -1.0;
-      else {
-        const double degrees = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-        if (degrees < 0.0 || degrees >= 360.0)
-          error->all(FLERR, "Angle plantcell/bend: rest angle {} must be in [0, 360) degrees",
-                     arg[iarg + 1]);
-        theta_one = degrees / 180.0 * MY_PI;
-      }
-    } else
+    if (strcmp(arg[iarg], "rest") != 0)
       error->all(FLERR, "Angle plantcell/bend: unknown keyword '{}'; expected {}", arg[iarg],
                  COEFF_SYNTAX);
+    if (iarg + 2 > narg)
+      error->all(FLERR, "Angle plantcell/bend: keyword '{}' needs a value", arg[iarg]);
+    if (strcmp(arg[iarg + 1], "geometry") == 0)
+      theta_one = -1.0;
+    else {
+      const double degrees = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (degrees < 0.0 || degrees >= 360.0)
+        error->all(FLERR, "Angle plantcell/bend: rest angle {} must be in [0, 360) degrees",
+                   arg[iarg + 1]);
+      theta_one = degrees / 180.0 * MY_PI;
+    }
     iarg += 2;
   }
 

@@ -123,6 +123,11 @@ void BondPlantCellWall::coeff(int narg, char **arg)
   double rest_one = 0.0, lambda_one = 1.0, gamma_one = 0.0;
   bool lambda_set = false;
   while (iarg < narg) {
+    const bool known = strcmp(arg[iarg], "rest") == 0 || strcmp(arg[iarg], "prestretch") == 0 ||
+        strcmp(arg[iarg], "damping") == 0;
+    if (!known)
+      error->all(FLERR, "Bond plantcell/wall: unknown keyword '{}'; expected {}", arg[iarg],
+                 COEFF_SYNTAX);
     if (iarg + 2 > narg)
       error->all(FLERR, "Bond plantcell/wall: keyword '{}' needs a value", arg[iarg]);
     if (strcmp(arg[iarg], "rest") == 0) {
@@ -139,13 +144,11 @@ void BondPlantCellWall::coeff(int narg, char **arg)
       if (lambda_one <= 0.0)
         error->all(FLERR, "Bond plantcell/wall: prestretch {} must be > 0", arg[iarg + 1]);
       lambda_set = true;
-    } else if (strcmp(arg[iarg], "damping") == 0) {
+    } else {
       gamma_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (gamma_one < 0.0)
         error->all(FLERR, "Bond plantcell/wall: damping {} must be >= 0", arg[iarg + 1]);
-    } else
-      error->all(FLERR, "Bond plantcell/wall: unknown keyword '{}'; expected {}", arg[iarg],
-                 COEFF_SYNTAX);
+    }
     iarg += 2;
   }
   if (lambda_set && rest_one > 0.0)

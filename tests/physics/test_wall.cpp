@@ -346,6 +346,13 @@ TEST_F(Wall, BadInputIsRefusedWithAMessage)
   EXPECT_THAT(error_of("angle_coeff 1 k_b 0"), HasSubstr("k_b = 0 must be > 0"));
   EXPECT_THAT(error_of("angle_coeff 1 k_b 1 rest 400"), HasSubstr("rest angle 400 must be in"));
   EXPECT_THAT(error_of("angle_coeff 1 k_b 1 stiff 3"), HasSubstr("unknown keyword 'stiff'"));
+  // extra arguments read as unknown keywords; a missing value is named
+  EXPECT_THAT(error_of("bond_coeff 1 k_s 3 4"), HasSubstr("unknown keyword '4'"));
+  EXPECT_THAT(error_of("bond_coeff 1 modulus 1e5 6 100 7"), HasSubstr("unknown keyword '7'"));
+  EXPECT_THAT(error_of("angle_coeff 1 k_b 1 2"), HasSubstr("unknown keyword '2'"));
+  EXPECT_THAT(error_of("angle_coeff 1 k_b 1 rest"), HasSubstr("keyword 'rest' needs a value"));
+  EXPECT_THAT(error_of("bond_coeff 1 k_s abc"), HasSubstr("abc"));
+  EXPECT_THAT(error_of("bond_coeff 7 k_s 3"), HasSubstr("7"));
   // the dashpot needs ghost velocities
   command("bond_coeff 1 k_s 3 damping 1.0\nangle_coeff 1 k_b 1\ncreate_bonds single/bond 1 1 2\n"
           "pair_style zero 12.0\npair_coeff * *");
