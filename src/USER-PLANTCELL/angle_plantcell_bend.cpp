@@ -103,7 +103,8 @@ void AnglePlantCellBend::coeff(int narg, char **arg)
     t_one = utils::numeric(FLERR, arg[3], false, lmp);
     depth_one = utils::numeric(FLERR, arg[4], false, lmp);
     if (e_one <= 0.0) error->all(FLERR, "Angle plantcell/bend: E_w = {} must be > 0", arg[2]);
-    if (t_one <= 0.0) error->all(FLERR, "Angle plantcell/bend: wall thickness t = {} must be > 0", arg[3]);
+    if (t_one <= 0.0)
+      error->all(FLERR, "Angle plantcell/bend: wall thickness t = {} must be > 0", arg[3]);
     if (depth_one <= 0.0)
       error->all(FLERR, "Angle plantcell/bend: out-of-plane thickness T = {} must be > 0", arg[4]);
     iarg = 5;
@@ -146,8 +147,9 @@ void AnglePlantCellBend::coeff(int narg, char **arg)
 void AnglePlantCellBend::init_style()
 {
   if (atom->molecular != Atom::MOLECULAR)
-    error->all(FLERR, "Angle plantcell/bend needs an atom style with per-atom angle lists "
-                      "(e.g. atom_style hybrid angle sph), not a molecule template");
+    error->all(FLERR,
+               "Angle plantcell/bend needs an atom style with per-atom angle lists "
+               "(e.g. atom_style hybrid angle sph), not a molecule template");
   if (domain->dimension != 2)
     error->all(FLERR, "Angle plantcell/bend: the signed bending angle needs dimension 2");
   store->attach();
@@ -190,8 +192,8 @@ void AnglePlantCellBend::ensure_reference()
     const double s2x = p[2][0] - p[1][0], s2y = p[2][1] - p[1][1];
     const double l1 = sqrt(s1x * s1x + s1y * s1y), l2 = sqrt(s2x * s2x + s2y * s2y);
     if (l1 <= 0.0 || l2 <= 0.0)
-      error->one(FLERR, "Angle plantcell/bend: angle {}-{}-{} has coinciding atoms",
-                 keys[3 * n], keys[3 * n + 1], keys[3 * n + 2]);
+      error->one(FLERR, "Angle plantcell/bend: angle {}-{}-{} has coinciding atoms", keys[3 * n],
+                 keys[3 * n + 1], keys[3 * n + 2]);
     double *ref = store->insert(i, &keys[3 * n]);
     ref[0] = bend_geometry(s1x, s1y, s2x, s2y).theta;
     ref[1] = 0.5 * (l1 + l2);

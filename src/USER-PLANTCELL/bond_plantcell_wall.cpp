@@ -112,7 +112,8 @@ void BondPlantCellWall::coeff(int narg, char **arg)
     t_one = utils::numeric(FLERR, arg[3], false, lmp);
     depth_one = utils::numeric(FLERR, arg[4], false, lmp);
     if (e_one <= 0.0) error->all(FLERR, "Bond plantcell/wall: E_w = {} must be > 0", arg[2]);
-    if (t_one <= 0.0) error->all(FLERR, "Bond plantcell/wall: wall thickness t = {} must be > 0", arg[3]);
+    if (t_one <= 0.0)
+      error->all(FLERR, "Bond plantcell/wall: wall thickness t = {} must be > 0", arg[3]);
     if (depth_one <= 0.0)
       error->all(FLERR, "Bond plantcell/wall: out-of-plane thickness T = {} must be > 0", arg[4]);
     iarg = 5;
@@ -172,14 +173,16 @@ void BondPlantCellWall::coeff(int narg, char **arg)
 void BondPlantCellWall::init_style()
 {
   if (atom->molecular != Atom::MOLECULAR)
-    error->all(FLERR, "Bond plantcell/wall needs an atom style with per-atom bond lists "
-                      "(e.g. atom_style hybrid angle sph), not a molecule template");
+    error->all(FLERR,
+               "Bond plantcell/wall needs an atom style with per-atom bond lists "
+               "(e.g. atom_style hybrid angle sph), not a molecule template");
   damped = false;
   for (int i = 1; i <= atom->nbondtypes; i++)
     if (setflag[i] && gamma[i] > 0.0) damped = true;
   if (damped && !comm->ghost_velocity)
-    error->all(FLERR, "Bond plantcell/wall: the dashpot (damping > 0) needs ghost-atom "
-                      "velocities; add 'comm_modify vel yes'");
+    error->all(FLERR,
+               "Bond plantcell/wall: the dashpot (damping > 0) needs ghost-atom "
+               "velocities; add 'comm_modify vel yes'");
   store->attach();
   reference_ready = false;
 }
@@ -294,7 +297,8 @@ template <bool DAMPED> void BondPlantCellWall::eval(int eflag, int /*vflag*/)
     double fr = spring_force(k, l0, r);
     if (DAMPED) {
       const double vn = ((v[i1][0] - v[i2][0]) * delx + (v[i1][1] - v[i2][1]) * dely +
-                         (v[i1][2] - v[i2][2]) * delz) / r;
+                         (v[i1][2] - v[i2][2]) * delz) /
+          r;
       fr += dashpot_force(gamma[type], vn);
     }
     const double fbond = r > 0.0 ? fr / r : 0.0;
@@ -341,8 +345,8 @@ double BondPlantCellWall::single(int type, double rsq, int i, int j, double &ffo
     double dely = x[i][1] - x[j][1];
     double delz = x[i][2] - x[j][2];
     PlantCellCompat::minimum_image(domain, delx, dely, delz);
-    const double vn = ((v[i][0] - v[j][0]) * delx + (v[i][1] - v[j][1]) * dely +
-                       (v[i][2] - v[j][2]) * delz) / r;
+    const double vn =
+        ((v[i][0] - v[j][0]) * delx + (v[i][1] - v[j][1]) * dely + (v[i][2] - v[j][2]) * delz) / r;
     fr += dashpot_force(gamma[type], vn);
   }
   fforce = r > 0.0 ? fr / r : 0.0;
@@ -429,7 +433,8 @@ void BondPlantCellWall::read_restart(FILE *fp)
     MPI_Bcast(&a[1], n, MPI_DOUBLE, 0, world);
   }
   for (int i = 1; i <= n; i++) {
-    modulus_area[i] = modulus[i] > 0.0 ? stretching_stiffness(modulus[i], thickness[i], depth[i], 1.0) : 0.0;
+    modulus_area[i] =
+        modulus[i] > 0.0 ? stretching_stiffness(modulus[i], thickness[i], depth[i], 1.0) : 0.0;
     setflag[i] = 1;
   }
 }

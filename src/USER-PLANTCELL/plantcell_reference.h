@@ -71,7 +71,8 @@ struct AtomRecord {
   double x[3];
   double mass;
 };
-std::vector<AtomRecord> fetch_atoms(LAMMPS_NS::LAMMPS *lmp, const std::vector<LAMMPS_NS::tagint> &tags,
+std::vector<AtomRecord> fetch_atoms(LAMMPS_NS::LAMMPS *lmp,
+                                    const std::vector<LAMMPS_NS::tagint> &tags,
                                     const std::string &style);
 
 // mass of local atom i (per-atom rmass if the atom style has it, else per-type mass)

@@ -68,9 +68,9 @@ inline double wrap_angle(double d)
 // left angle theta at k and its gradient with respect to x_a and x_b (2-D, x-y plane);
 // the gradient with respect to x_k is -(ga + gb) (rotation and translation invariance)
 struct BendGeometry {
-  double theta;     // left angle in [0, 2 pi)
-  double ga[2];     // d theta / d x_a
-  double gb[2];     // d theta / d x_b
+  double theta;    // left angle in [0, 2 pi)
+  double ga[2];    // d theta / d x_a
+  double gb[2];    // d theta / d x_b
 };
 
 // s1 = x_k - x_a, s2 = x_b - x_k
@@ -84,9 +84,9 @@ inline BendGeometry bend_geometry(double s1x, double s1y, double s2x, double s2y
   // d turn / d s1 = (s1y, -s1x)/|s1|^2, d turn / d s2 = (-s2y, s2x)/|s2|^2; theta = pi - turn
   BendGeometry g;
   g.theta = M_PI - turn;
-  g.ga[0] = s1y * q1;     // d theta/d x_a = +d turn/d s1
+  g.ga[0] = s1y * q1;    // d theta/d x_a = +d turn/d s1
   g.ga[1] = -s1x * q1;
-  g.gb[0] = s2y * q2;     // d theta/d x_b = -d turn/d s2
+  g.gb[0] = s2y * q2;    // d theta/d x_b = -d turn/d s2
   g.gb[1] = -s2x * q2;
   return g;
 }

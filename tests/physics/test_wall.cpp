@@ -30,8 +30,8 @@ std::string fmt_xy(double x, double y)
 // box and settings for n wall particles; style: "hybrid angle sph" or "angle"
 std::string box(const std::string &style = "hybrid angle sph", const std::string &newton = "on")
 {
-  return "units micro\ndimension 2\natom_style " + style +
-      "\nnewton on " + newton + "\nboundary p p p\n"
+  return "units micro\ndimension 2\natom_style " + style + "\nnewton on " + newton +
+      "\nboundary p p p\n"
       "region box block -60 60 -60 60 -1 1 units box\n"
       "create_box 2 box bond/types 1 angle/types 1 extra/bond/per/atom 2 "
       "extra/angle/per/atom 3 extra/special/per/atom 6\n"
@@ -127,7 +127,8 @@ TEST_F(Wall, TwoParticleSpringAndDashpotByHand)
 TEST_F(Wall, ThreeParticleBendingByHand)
 {
   // centre atom 2 at (5,0); atom 3 at (10,1): left turn by atan(1/5)
-  command(box("angle") + "create_atoms 1 single 0 0 0 units box\n"
+  command(box("angle") +
+          "create_atoms 1 single 0 0 0 units box\n"
           "create_atoms 1 single 5 0 0 units box\ncreate_atoms 1 single 10 1 0 units box");
   command("bond_style zero\nbond_coeff *\nangle_style plantcell/bend\n"
           "angle_coeff 1 k_b 100.0 rest 180\ncreate_bonds single/angle 1 1 2 3");
@@ -182,7 +183,8 @@ TEST_F(Wall, ForcesAreMinusEnergyGradientOnAJitteredRing)
 TEST_F(Wall, StraightWallAngleIsRegular)
 {
   // three collinear atoms, rest 170 deg: the force is finite and equals -dE/dx across the line
-  command(box("angle") + "create_atoms 1 single 0 0 0 units box\n"
+  command(box("angle") +
+          "create_atoms 1 single 0 0 0 units box\n"
           "create_atoms 1 single 5 0 0 units box\ncreate_atoms 1 single 10 0 0 units box");
   command("bond_style zero\nbond_coeff *\nangle_style plantcell/bend\n"
           "angle_coeff 1 k_b 100.0 rest 170\ncreate_bonds single/angle 1 1 2 3");
@@ -296,7 +298,8 @@ TEST_F(Wall, DataFileKeepsTheReferenceState)
           "fix PLANTCELL_REST all property/atom i2_plantcell_wall_key 2 d2_plantcell_wall_value 2 "
           "i2_plantcell_bend_key 9 d2_plantcell_bend_value 6\n"
           "bond_style plantcell/wall\nangle_style plantcell/bend\npair_style zero 12.0\n"
-          "read_data " + file + " fix PLANTCELL_REST NULL PLANTCELL_REST\n" + RUN_SETUP +
+          "read_data " +
+          file + " fix PLANTCELL_REST NULL PLANTCELL_REST\n" + RUN_SETUP +
           "fix 1 all nve\nfix 2 all enforce2d\ntimestep 0.001\nrun 0 post no");
   // a reference re-taken from the deformed shape would give (nearly) zero energy here;
   // LAMMPS 2021 writes the section with 6 significant digits, later versions exactly
@@ -316,7 +319,8 @@ TEST_F(Wall, NewtonBondOffGivesTheSameForces)
     command(box("hybrid angle sph", newton) + ring(9, 10.0, 0.1));
     command("bond_style plantcell/wall\nbond_coeff 1 k_s 100.0 rest geometry prestretch 1.1 "
             "damping 3.0\nangle_style plantcell/bend\nangle_coeff 1 k_b 500.0 rest 175\n" +
-            ring_topology(9) + RUN_SETUP + "velocity all create 1e-3 4711 dist gaussian\n"
+            ring_topology(9) + RUN_SETUP +
+            "velocity all create 1e-3 4711 dist gaussian\n"
             "run 0 post no");
     if (std::string(newton) == "on") {
       on_x = fx(), on_y = fy();

@@ -41,8 +41,8 @@ TEST(WallLaws, SignedAngleIsLeftAngle)
 {
   // straight, left (counter-clockwise) and right turns
   EXPECT_NEAR(bend_geometry(1, 0, 1, 0).theta, M_PI, 1e-15);
-  EXPECT_NEAR(bend_geometry(1, 0, 0, 1).theta, M_PI / 2, 1e-15);        // left turn: convex
-  EXPECT_NEAR(bend_geometry(1, 0, 0, -1).theta, 3 * M_PI / 2, 1e-15);   // right turn: concave
+  EXPECT_NEAR(bend_geometry(1, 0, 0, 1).theta, M_PI / 2, 1e-15);         // left turn: convex
+  EXPECT_NEAR(bend_geometry(1, 0, 0, -1).theta, 3 * M_PI / 2, 1e-15);    // right turn: concave
   // a regular counter-clockwise N-gon has the interior angle pi (1 - 2/N) everywhere
   const int n = 96;
   const double a = 2 * M_PI / n;
@@ -76,11 +76,10 @@ TEST(WallLaws, BendGradientMatchesFiniteDifferencesIncludingStraight)
   for (const auto &c : configs) {
     double p[3][2];
     std::copy(&c[0][0], &c[0][0] + 6, &p[0][0]);
-    const BendGeometry g = bend_geometry(p[1][0] - p[0][0], p[1][1] - p[0][1], p[2][0] - p[1][0],
-                                         p[2][1] - p[1][1]);
-    const double grad[3][2] = {{g.ga[0], g.ga[1]},
-                               {-g.ga[0] - g.gb[0], -g.ga[1] - g.gb[1]},
-                               {g.gb[0], g.gb[1]}};
+    const BendGeometry g =
+        bend_geometry(p[1][0] - p[0][0], p[1][1] - p[0][1], p[2][0] - p[1][0], p[2][1] - p[1][1]);
+    const double grad[3][2] = {
+        {g.ga[0], g.ga[1]}, {-g.ga[0] - g.gb[0], -g.ga[1] - g.gb[1]}, {g.gb[0], g.gb[1]}};
     for (int a = 0; a < 3; a++)
       for (int d = 0; d < 2; d++) {
         double q[3][2];
@@ -141,8 +140,7 @@ double verlet_amplitude(double dt, int steps)
   std::vector<double> u(n), v(n, 0.0), f(n);
   for (int i = 0; i < n; i++) u[i] = (i % 2 ? 1.0 : -1.0) + 1e-3 * std::sin(1.3 * i);
   auto force = [&]() {
-    for (int i = 0; i < n; i++)
-      f[i] = -k * (2 * u[i] - u[(i + 1) % n] - u[(i + n - 1) % n]);
+    for (int i = 0; i < n; i++) f[i] = -k * (2 * u[i] - u[(i + 1) % n] - u[(i + n - 1) % n]);
   };
   force();
   double amax = 0.0;
