@@ -1,0 +1,93 @@
+// Scene geometry (plantcell_scene.h): wall rings of the requested area, fluid counts of the seed,
+// fluid inside its wall with the margin, packing distances.
+#include "plantcell_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace PlantCell;
+
+namespace {
+
+double min_distance(const std::vector<Vec2> &a, const std::vector<Vec2> &b, bool same)
+{
+  double d = 1e300;
+  for (size_t i = 0; i < a.size(); i++)
+    for (size_t j = same ? i + 1 : 0; j < b.size(); j++)
+      d = std::min(d, std::hypot(a[i].x - b[j].x, a[i].y - b[j].y));
+  return d;
+}
+
+}    // namespace
+
+TEST(Scene, WallRingHasTheEquivalentDiameter)
+{
+  for (CellShape shape : {CellShape::CIRCLE, CellShape::HEXAGON})
+    for (int n : {96, 252}) {
+      const WallPolygon w{shape, n, 163.5};
+      const auto ring = wall_ring(w);
+      ASSERT_EQ((int) ring.size(), n);
+      const PolygonShape s = polygon_shape(ring);
+      EXPECT_NEAR(s.equivalent_diameter, 163.5, 1e-10);
+      EXPECT_NEAR(s.perimeter, w.perimeter(), 1e-10);
+      EXPECT_EQ(s.orientation, 1);
+      // equal spacing
+      for (int k = 0; k < n; k++) {
+        const Vec2 &a = ring[k], &b = ring[(k + 1) % n];
+        EXPECT_NEAR(std::hypot(b.x - a.x, b.y - a.y), w.spacing(), 1e-10);
+      }
+    }
+}
+
+TEST(Scene, SeedFluidCountsAreHitExactly)
+{
+  for (CellShape shape : {CellShape::CIRCLE, CellShape::HEXAGON}) {
+    const WallPolygon single{shape, 96, 163.5};
+    double d = 0.0;
+    const FluidRings f = fluid_rings_for_count(single, 656, 0.0, 1.0, d);
+    EXPECT_EQ(f.total(), 656);
+    const auto fluid = fluid_positions(shape, f);
+    ASSERT_EQ(fluid.size(), 656u);
+    // the fluid spacing is close to the wall spacing (the seed: about equal)
+    EXPECT_NEAR(d / single.spacing(), 1.0, 0.05);
+    const auto wall = wall_ring(single);
+    // inside the wall, the outermost ring at about one spacing from the wall particles
+    for (const auto &p : fluid) EXPECT_NE(winding_number(wall, p), 0);
+    EXPECT_GT(min_distance(fluid, wall, false), 0.95 * d);
+    EXPECT_LT(min_distance(fluid, wall, false), 1.05 * d);
+    // no two fluid particles much closer than the spacing
+    EXPECT_GT(min_distance(fluid, fluid, true), (shape == CellShape::CIRCLE ? 0.9 : 0.8) * d);
+
+    const WallPolygon unit{shape, 252, std::sqrt(7.0) * 163.5};
+    const FluidRings fu = fluid_rings_for_count(unit, 1728, 7.2, 0.5, d);
+    EXPECT_EQ(fu.total(), 1728);
+  }
+}
+
+TEST(Scene, FluidRingsCoverTheirRegion)
+{
+  // about d^2 of area per particle: the count is the inset area over d^2 within a few per cent
+  const WallPolygon w{CellShape::CIRCLE, 96, 163.5};
+  for (double d : {3.0, 5.0, 8.0}) {
+    const FluidRings f = fluid_rings(w, d, d);
+    EXPECT_NEAR(f.total() * d * d / w.inset_area(0.5 * d), 1.0, 0.03) << d;
+  }
+}
+
+TEST(Scene, PackingDistances)
+{
+  const double pitch = 170.0;
+  for (int c = 1; c < 7; c++) {
+    const Vec2 p = cluster_centre(c, pitch), q = cluster_centre(c % 6 + 1, pitch);
+    EXPECT_NEAR(std::hypot(p.x, p.y), pitch, 1e-12);
+    EXPECT_NEAR(std::hypot(p.x - q.x, p.y - q.y), pitch, 1e-12);    // ring neighbours touch too
+  }
+  // every cell of a hexagonal packing has its nearest neighbours at the pitch
+  const int nx = 5;
+  const Vec2 a = hex_packing_centre(7, nx, pitch);    // row 1, column 2
+  for (int idx : {6, 8, 2, 3, 12, 13}) {
+    const Vec2 b = hex_packing_centre(idx, nx, pitch);
+    EXPECT_NEAR(std::hypot(a.x - b.x, a.y - b.y), pitch, 1e-12) << idx;
+  }
+}
