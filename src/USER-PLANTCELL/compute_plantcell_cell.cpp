@@ -331,6 +331,7 @@ void ComputePlantCellCell::compute_array()
 
   neighbor->build_one(list);
   const double support_sq = KERNEL_SUPPORT * KERNEL_SUPPORT * h * h;
+  const double list_cutoff_sq = (KERNEL_SUPPORT * h + neighbor->skin) * (KERNEL_SUPPORT * h + neighbor->skin);
   std::fill(leaks.begin(), leaks.end(), 0.0);
   double nmax = 0.0, nmin = (double) MAXSMALLINT, nsum = 0.0, nnone = 0.0, ncounted = 0.0;
   for (int ii = 0; ii < list->inum; ii++) {
@@ -351,18 +352,19 @@ void ComputePlantCellCell::compute_array()
       if (dx * dx + dy * dy + dz * dz >= support_sq) continue;
       count++;
       if (!fluid_i || !is_wall[type[j]]) continue;
-      // the two wall edges at vertex j, directed in ring order
+      // the two wall edges at vertex j, directed in ring order; a ring neighbour of a ghost j
+      // may lie beyond the ghost region, and then its closest image is a far one: skip that edge
+      // (in the Voronoi region of vertex j either edge gives the right side)
       const tagint prev = tag[j] > tmin ? tag[j] - 1 : tmax, next = tag[j] < tmax ? tag[j] + 1 : tmin;
       const Vec2 v{x[j][0], x[j][1]};
-      int k = atom->map(prev);
-      if (k >= 0) {
+      for (const tagint t : {prev, next}) {
+        int k = atom->map(t);
+        if (k < 0) continue;
         k = domain->closest_image(j, k);
-        nearest.add_edge({x[k][0], x[k][1]}, v, p);
-      }
-      k = atom->map(next);
-      if (k >= 0) {
-        k = domain->closest_image(j, k);
-        nearest.add_edge(v, {x[k][0], x[k][1]}, p);
+        const Vec2 w{x[k][0], x[k][1]};
+        if ((w.x - v.x) * (w.x - v.x) + (w.y - v.y) * (w.y - v.y) > list_cutoff_sq) continue;
+        if (t == prev) nearest.add_edge(w, v, p);
+        else nearest.add_edge(v, w, p);
       }
     }
     if (!is_fluid[type[i]]) continue;

@@ -268,6 +268,22 @@ TEST_F(SceneCell, PeriodicTissue)
   EXPECT_EQ(global(C::LEAKS_TOTAL), 0.0);
 }
 
+TEST_F(SceneCell, JitteredPeriodicTissueHasNoLeaks)
+{
+  // cells cut by the periodic boundary, fluid particles on it: the leak test must only use wall
+  // edges whose both ends are near (a regression: a far closest image of a ring neighbour)
+  const double pitch = 175.0, lx = 10 * pitch, ly = 8 * pitch * std::sqrt(3.0) / 2.0;
+  command("units micro\ndimension 2\natom_style hybrid angle sph\nboundary p p p\n"
+          "region box block 0 " + std::to_string(lx) + " 0 " + std::to_string(ly) +
+          " -0.5 0.5 units box\ncreate_box 2 box bond/types 1 angle/types 1\n"
+          "fix m all property/atom rmass ghost yes\n"
+          "plantcell/create tissue 10 8 periodic yes pitch 175.0 jitter 0.05 2026\n" + forces +
+          "compute c all plantcell/cell h 6.563\nrun 0 post no");
+  EXPECT_EQ(global(C::NCELLS), 80.0);
+  EXPECT_EQ(global(C::LEAKS_TOTAL), 0.0);
+  EXPECT_EQ(global(C::NEIGH_NONE), 0.0);
+}
+
 TEST_F(SceneCell, JitterNeedsPerAtomMassAndScalesCells)
 {
   const std::string deck = box(700.0) + "fix m all property/atom rmass\n"
