@@ -94,6 +94,9 @@ void PlantCellCreate::command(int narg, char **arg)
     error->all(FLERR, "Illegal plantcell/create command: expected 'plantcell/create single|cluster|"
                       "unitcell|tissue Nx Ny [keyword value ...]'");
 
+  MPI_Barrier(world);
+  const double time_start = MPI_Wtime();
+
   // ---- scene and options
 
   enum { SINGLE, CLUSTER, UNITCELL, TISSUE } scene;
@@ -391,6 +394,11 @@ void PlantCellCreate::command(int narg, char **arg)
   const int c_begin = (int) ((long) ncells * comm->me / comm->nprocs);
   const int c_end = (int) ((long) ncells * (comm->me + 1) / comm->nprocs);
   const double zmid = 0.5 * (domain->boxlo[2] + domain->boxhi[2]);
+  // grow the per-atom arrays once, not DELTA atoms at a time (O(N) for thousands of cells)
+  const bigint nlocal_final = nlocal_previous + (bigint) (c_end - c_begin) * natoms_cell;
+  if (nlocal_final > MAXSMALLINT)
+    error->one(FLERR, "plantcell/create: too many atoms on one rank ({})", nlocal_final);
+  if (nlocal_final > atom->nmax) atom->avec->grow((int) nlocal_final);
 
   for (int c = c_begin; c < c_end; c++) {
     const double s = jitter > 0.0 ? 1.0 + jitter * (2.0 * hashed_uniform(jitter_seed, c) - 1.0) : 1.0;
@@ -471,6 +479,8 @@ void PlantCellCreate::command(int narg, char **arg)
   Special special(lmp);
   special.build();
 
+  MPI_Barrier(world);
+  const double seconds = MPI_Wtime() - time_start;
   if (comm->me == 0) {
     utils::logmesg(lmp,
                    "plantcell/create: {} cell(s) ({}), {} atoms, {} bonds, {} angles\n"
@@ -479,12 +489,13 @@ void PlantCellCreate::command(int narg, char **arg)
                    "gap {:.6g}, pitch {:.6g}\n"
                    "  particle mass: fluid {:.6g}, wall {:.6g} (density {:.6g}, wall density {:.6g}, "
                    "thickness {:.6g}); cell fluid mass {:.6g}\n"
-                   "  atom IDs {}-{}, cell (molecule) IDs {}-{}\n",
+                   "  atom IDs {}-{}, cell (molecule) IDs {}-{}\n"
+                   "  plantcell/create CPU = {:.3f} seconds\n",
                    ncells, unit_cells ? "unit cells" : "cells", created, (bigint) ncells * nwall,
                    want_angles ? (bigint) ncells * nwall : 0, nwall, nfluid_cell,
                    cell.wall.diameter, wall_spacing, cell.fluid_spacing, cell.fluid_inset, gap, pitch,
                    cell.fluid_mass, cell.wall_mass, density, wall_density, thickness,
                    cell.fluid_mass * nfluid_cell, maxtag_all + 1, maxtag_all + created,
-                   maxmol_all + 1, maxmol_all + ncells);
+                   maxmol_all + 1, maxmol_all + ncells, seconds);
   }
 }
