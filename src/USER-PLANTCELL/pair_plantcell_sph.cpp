@@ -1,0 +1,819 @@
+/* ----------------------------------------------------------------------
+   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+
+   pair_style plantcell/sph: the cell fluid (weakly compressible SPH with continuity density,
+   Morris viscosity, optional Monaghan artificial viscosity), its SPH coupling to the wall
+   particles, the fluid-wall boundary repulsion, the wall self-contact and the cell-cell adhesion
+   (middle lamella). Interaction matrix (cell = molecule ID; all atoms one cell without IDs):
+                     same cell                         different cells
+     fluid-fluid     SPH                               nothing
+     fluid-wall      SPH + boundary law                nothing
+     wall-wall       contact law (non-bonded pairs)    adhesion law
+   Wall-wall pairs of a cell have no SPH term: the wall is a solid whose in-plane stress is the
+   bond tension; an SPH pressure between wall particles would add a fluid stress along the wall
+   (a tension error of order wall spacing / cell radius) and make the wall pressure follow the wall
+   stretch. Wall particles carry density and pressure through their fluid neighbours.
+   2-D slab model: masses are slab masses, rho is volumetric, SPH sums are divided by the slab
+   thickness T. Which terms a type pair has is decided at init; the pair loop is instantiated for
+   the kernel and for the optional terms the run uses.
+------------------------------------------------------------------------- */
+
+#include "pair_plantcell_sph.h"
+
+#include "angle.h"
+#include "angle_hybrid.h"
+#include "atom.h"
+#include "bond.h"
+#include "bond_hybrid.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "plantcell_compat.h"
+#include "plantcell_timestep.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+using namespace LAMMPS_NS;
+using namespace PlantCell;
+
+namespace {
+constexpr int PARAMETER_FORMAT = 1;    // version of the restart record
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairPlantCellSPH::PairPlantCellSPH(LAMMPS *lmp) :
+    Pair(lmp), h(0.0), kernel(KernelKind::CUBIC), thickness(100.0), eos_kind(EOSKind::LINEAR),
+    gamma(7.0), p_background(0.0), dt_check(1), any_artvisc(false), any_law(false),
+    inv_thickness(1.0), info_printed(false), printed_dt(-1.0), nmax(0), atom_pressure(nullptr),
+    p_over_rho2(nullptr), external_list(nullptr), ntypes_p1(0)
+{
+  restartinfo = 1;
+  single_enable = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairPlantCellSPH::~PairPlantCellSPH()
+{
+  memory->destroy(atom_pressure);
+  memory->destroy(p_over_rho2);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPlantCellSPH::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  ntypes_p1 = n + 1;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  for (int i = 0; i <= n; i++)
+    for (int j = 0; j <= n; j++) setflag[i][j] = 0;
+  types.assign(n + 1, TypeProps());
+  coeffs.assign((n + 1) * (n + 1), PairCoeffs());
+}
+
+/* ----------------------------------------------------------------------
+   pair_style plantcell/sph h H | cutoff RC  [kernel K] [thickness T] [eos linear|tait]
+                            [gamma G] [background PB] [dt_check yes|no]
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::settings(int narg, char **arg)
+{
+  h = 0.0;
+  kernel = KernelKind::CUBIC;
+  thickness = 100.0;
+  eos_kind = EOSKind::LINEAR;
+  gamma = 7.0;
+  p_background = 0.0;
+  dt_check = 1;
+  info_printed = false;
+  int iarg = 0;
+  auto value = [&](const char *what) {
+    if (iarg + 2 > narg) error->all(FLERR, "Pair style plantcell/sph: missing value of {}", what);
+    return arg[iarg + 1];
+  };
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "h" || key == "cutoff") {
+      const double v = utils::numeric(FLERR, value(key.c_str()), false, lmp);
+      if (v <= 0.0) error->all(FLERR, "Pair style plantcell/sph: {} = {} must be > 0", key, v);
+      h = key == "h" ? v : v / KERNEL_SUPPORT;
+    } else if (key == "kernel") {
+      if (!kernel_from_name(value("kernel"), kernel))
+        error->all(FLERR, "Pair style plantcell/sph: unknown kernel '{}' (cubic, wendland or lucy)",
+                   arg[iarg + 1]);
+    } else if (key == "thickness") {
+      thickness = utils::numeric(FLERR, value("thickness"), false, lmp);
+      if (thickness <= 0.0)
+        error->all(FLERR, "Pair style plantcell/sph: thickness = {} must be > 0", thickness);
+    } else if (key == "eos") {
+      const std::string law = value("eos");
+      if (law == "linear") eos_kind = EOSKind::LINEAR;
+      else if (law == "tait") eos_kind = EOSKind::TAIT;
+      else error->all(FLERR, "Pair style plantcell/sph: unknown eos '{}' (linear or tait)", law);
+    } else if (key == "gamma") {
+      gamma = utils::numeric(FLERR, value("gamma"), false, lmp);
+      if (gamma <= 1.0) error->all(FLERR, "Pair style plantcell/sph: gamma = {} must be > 1", gamma);
+    } else if (key == "background") {
+      p_background = utils::numeric(FLERR, value("background"), false, lmp);
+      if (p_background < 0.0)
+        error->all(FLERR, "Pair style plantcell/sph: background pressure = {} must be >= 0",
+                   p_background);
+    } else if (key == "dt_check") {
+      const std::string flag = value("dt_check");
+      if (flag == "yes") dt_check = 1;
+      else if (flag == "no") dt_check = 0;
+      else error->all(FLERR, "Pair style plantcell/sph: dt_check '{}' must be yes or no", flag);
+    } else
+      error->all(FLERR, "Pair style plantcell/sph: unknown keyword '{}'", key);
+    iarg += 2;
+  }
+  if (h <= 0.0)
+    error->all(FLERR, "Pair style plantcell/sph: give the smoothing length (h H) or the kernel "
+                      "support (cutoff 2H)");
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J keyword values ...
+   pair_coeff * * file FILE name1 ... nameN      (one name or NULL per atom type)
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::coeff(int narg, char **arg)
+{
+  if (narg < 3)
+    error->all(FLERR, "Pair coeff plantcell/sph: expected 'pair_coeff I J keyword values ...'");
+  if (!allocated) allocate();
+  const int ntypes = atom->ntypes;
+
+  if (strcmp(arg[2], "file") == 0) {
+    if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
+      error->all(FLERR, "Pair coeff plantcell/sph: a parameter file needs 'pair_coeff * * file'");
+    if (narg != 4 + ntypes)
+      error->all(FLERR,
+                 "Pair coeff plantcell/sph: 'pair_coeff * * file FILE' needs one material name "
+                 "(or NULL) per atom type: {} names for {} types",
+                 narg - 4, ntypes);
+    read_parameter_file(arg[3], std::vector<std::string>(arg + 4, arg + narg));
+    return;
+  }
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, ntypes, jlo, jhi, error);
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      apply_keywords(i, j, narg - 2, arg + 2, i == j);
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Pair coeff plantcell/sph: no type pair in {} {}", arg[0], arg[1]);
+}
+
+/* ----------------------------------------------------------------------
+   the keywords of one pair_coeff (or parameter file) line for the type pair (i, j); type
+   keywords (fluid, wall) set type i and need a diagonal pair
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::apply_keywords(int i, int j, int narg, char **arg, bool diagonal)
+{
+  PairCoeffs &c = coeffs[pair_index(i, j)];
+  int iarg = 0;
+  auto number = [&](int k) {
+    if (iarg + k >= narg)
+      error->all(FLERR, "Pair coeff plantcell/sph: keyword '{}' needs more values", arg[iarg]);
+    return utils::numeric(FLERR, arg[iarg + k], false, lmp);
+  };
+  auto exponent = [&](int k) {
+    if (iarg + k >= narg)
+      error->all(FLERR, "Pair coeff plantcell/sph: keyword '{}' needs more values", arg[iarg]);
+    return utils::inumeric(FLERR, arg[iarg + k], false, lmp);
+  };
+  auto law = [&](ContactLaw &l, bool attractive) {
+    l.depth = number(1);
+    l.r0 = number(2);
+    int k = 3;
+    l.cutoff = attractive ? number(k++) : l.r0;
+    l.p1 = exponent(k++);
+    l.p2 = exponent(k++);
+    if (l.depth < 0.0 || l.r0 <= 0.0)
+      error->all(FLERR, "Pair coeff plantcell/sph: {} needs D >= 0 and r0 > 0 (got D = {}, r0 = {})",
+                 arg[iarg], l.depth, l.r0);
+    if (l.cutoff < l.r0)
+      error->all(FLERR, "Pair coeff plantcell/sph: {} cutoff rc = {} must be >= r0 = {}", arg[iarg],
+                 l.cutoff, l.r0);
+    if (l.p2 < 1 || l.p1 <= l.p2)
+      error->all(FLERR, "Pair coeff plantcell/sph: {} exponents must be p1 > p2 >= 1 (got {} {})",
+                 arg[iarg], l.p1, l.p2);
+    return k;
+  };
+
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "fluid" || key == "wall") {
+      if (!diagonal)
+        error->all(FLERR, "Pair coeff plantcell/sph: '{}' sets a type: use it with I = J", key);
+      TypeProps &t = types[i];
+      t.role = key == "fluid" ? FLUID : WALL;
+      t.rho0 = number(1);
+      t.bulk_modulus = number(2);
+      if (t.rho0 <= 0.0 || t.bulk_modulus <= 0.0)
+        error->all(FLERR, "Pair coeff plantcell/sph: {} needs rho0 > 0 and K > 0 (got {} {})", key,
+                   t.rho0, t.bulk_modulus);
+      iarg += 3;
+    } else if (key == "viscosity") {
+      c.viscosity = number(1);
+      if (c.viscosity < 0.0)
+        error->all(FLERR, "Pair coeff plantcell/sph: viscosity = {} must be >= 0", c.viscosity);
+      iarg += 2;
+    } else if (key == "artvisc") {
+      c.alpha = number(1);
+      if (c.alpha < 0.0)
+        error->all(FLERR, "Pair coeff plantcell/sph: artvisc alpha = {} must be >= 0", c.alpha);
+      iarg += 2;
+    } else if (key == "boundary") {
+      iarg += law(c.boundary, false);
+    } else if (key == "contact") {
+      iarg += law(c.contact, false);
+    } else if (key == "adhesion") {
+      iarg += law(c.adhesion, true);
+    } else
+      error->all(FLERR, "Pair coeff plantcell/sph: unknown keyword '{}'", key);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   parameter file: '#' starts a comment; the first statement is 'units STYLE'; every other line
+   is 'NAME1 NAME2 keyword values ...' with the keywords of pair_coeff, applied to every type
+   pair whose material names are NAME1 and NAME2 (type keywords where NAME1 = NAME2)
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::read_parameter_file(const std::string &file,
+                                           const std::vector<std::string> &names)
+{
+  std::string text;
+  if (comm->me == 0) {
+    FILE *fp = utils::open_potential(file, lmp, nullptr);
+    if (!fp) error->one(FLERR, "Pair coeff plantcell/sph: cannot open parameter file {}", file);
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof(buf), fp)) > 0) text.append(buf, n);
+    fclose(fp);
+  }
+  int size = (int) text.size();
+  MPI_Bcast(&size, 1, MPI_INT, 0, world);
+  text.resize(size);
+  MPI_Bcast(&text[0], size, MPI_CHAR, 0, world);
+
+  const int ntypes = atom->ntypes;
+  std::istringstream lines(text);
+  std::string line;
+  bool have_units = false;
+  int lineno = 0;
+  std::vector<bool> named(names.size(), false);
+  while (std::getline(lines, line)) {
+    lineno++;
+    line = line.substr(0, line.find('#'));
+    std::vector<std::string> words = utils::split_words(line);
+    if (words.empty()) continue;
+    if (!have_units) {
+      if (words.size() != 2 || words[0] != "units")
+        error->all(FLERR, "Pair coeff plantcell/sph: {} line {}: the first statement must be "
+                   "'units STYLE'", file, lineno);
+      if (words[1] != update->unit_style)
+        error->all(FLERR, "Pair coeff plantcell/sph: parameter file {} is in units {}, the run in "
+                   "units {}", file, words[1], update->unit_style);
+      have_units = true;
+      continue;
+    }
+    if (words.size() < 3)
+      error->all(FLERR, "Pair coeff plantcell/sph: {} line {}: expected 'NAME1 NAME2 keyword ...'",
+                 file, lineno);
+    std::vector<char *> args;
+    for (size_t k = 2; k < words.size(); k++) args.push_back(&words[k][0]);
+    for (int i = 1; i <= ntypes; i++)
+      for (int j = i; j <= ntypes; j++) {
+        const std::string &a = names[i - 1], &b = names[j - 1];
+        if (!((a == words[0] && b == words[1]) || (a == words[1] && b == words[0]))) continue;
+        apply_keywords(i, j, (int) args.size(), args.data(), i == j || words[0] == words[1]);
+        if (words[0] == words[1] && i != j) {
+          // both types carry the material: its type keywords apply to each of them
+          apply_keywords(j, j, (int) args.size(), args.data(), true);
+          setflag[j][j] = 1;
+        }
+        setflag[i][j] = 1;
+        named[i - 1] = named[j - 1] = true;
+      }
+  }
+  if (!have_units) error->all(FLERR, "Pair coeff plantcell/sph: {} has no 'units' statement", file);
+  for (int i = 1; i <= ntypes; i++)
+    if (names[i - 1] != "NULL" && !named[i - 1])
+      error->all(FLERR, "Pair coeff plantcell/sph: material '{}' (type {}) is not in {}",
+                 names[i - 1], i, file);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPlantCellSPH::init_style()
+{
+  if (!atom->rho_flag || !atom->vest_flag)
+    error->all(FLERR, "Pair style plantcell/sph requires atom_style sph (or hybrid ... sph)");
+  if (force->ftm2v != 1.0)
+    error->all(FLERR, "Pair style plantcell/sph requires a unit style with ftm2v = 1 (lj, si, cgs, "
+                      "micro, nano) as fix sph does; this run has units {}", update->unit_style);
+  inv_thickness = domain->dimension == 2 ? 1.0 / thickness : 1.0;
+  PlantCellCompat::request_list(neighbor, this, instance_me, PlantCellCompat::ListKind::HALF);
+
+  const int n = atom->ntypes;
+  eos.assign(n + 1, EOS());
+  for (int i = 1; i <= n; i++)
+    if (types[i].role != NO_ROLE)
+      eos[i] = EOS(eos_kind, types[i].rho0, types[i].bulk_modulus, p_background, gamma);
+  terms_same.assign((n + 1) * (n + 1), 0);
+  terms_other.assign((n + 1) * (n + 1), 0);
+  law_same.assign((n + 1) * (n + 1), ContactLaw());
+  law_other.assign((n + 1) * (n + 1), ContactLaw());
+  visc2.assign((n + 1) * (n + 1), 0.0);
+  alpha_c.assign((n + 1) * (n + 1), 0.0);
+  any_artvisc = any_law = false;
+
+  if (!info_printed && comm->me == 0) {
+    utils::logmesg(lmp,
+                   "Pair plantcell/sph: {} kernel, smoothing length h = {}, kernel support "
+                   "(cutoff) 2h = {}; {} EOS, background pressure {}; slab thickness T = {}{}\n",
+                   kernel_name(kernel), h, KERNEL_SUPPORT * h,
+                   eos_kind == EOSKind::TAIT ? "Tait" : "linear", p_background, thickness,
+                   domain->dimension == 2 ? "" : " (unused in 3-D)");
+    info_printed = true;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   decide the terms of the type pair (i, j) for the same cell and for different cells
+------------------------------------------------------------------------- */
+
+double PairPlantCellSPH::init_one(int i, int j)
+{
+  for (int t : {i, j})
+    if (types[t].role == NO_ROLE)
+      error->all(FLERR, "Pair plantcell/sph: atom type {} has no role: set it with "
+                 "'pair_coeff {} {} fluid|wall rho0 K'", t, t, t);
+  const int ij = pair_index(i, j);
+  if (!setflag[i][j]) {
+    // Morris's pair viscosity for two fluids: harmonic mean; no contact law unless given
+    const PairCoeffs &a = coeffs[pair_index(i, i)], &b = coeffs[pair_index(j, j)];
+    PairCoeffs mixed;
+    if (a.viscosity + b.viscosity > 0.0)
+      mixed.viscosity = 2.0 * a.viscosity * b.viscosity / (a.viscosity + b.viscosity);
+    mixed.alpha = 0.5 * (a.alpha + b.alpha);
+    coeffs[ij] = mixed;
+  }
+  const PairCoeffs &c = coeffs[ij];
+  const int ri = types[i].role, rj = types[j].role;
+  const bool fluid_wall = (ri == FLUID && rj == WALL) || (ri == WALL && rj == FLUID);
+  const bool wall_wall = ri == WALL && rj == WALL;
+  if (c.boundary.active() && !fluid_wall)
+    error->all(FLERR, "Pair coeff plantcell/sph: 'boundary' acts between fluid and wall types, "
+                      "not on type pair {} {}", i, j);
+  if ((c.contact.active() || c.adhesion.active()) && !wall_wall)
+    error->all(FLERR, "Pair coeff plantcell/sph: 'contact' and 'adhesion' act between wall types, "
+                      "not on type pair {} {}", i, j);
+
+  unsigned char same = wall_wall ? 0 : SPH;
+  ContactLaw lsame = fluid_wall ? c.boundary : c.contact;
+  if (lsame.active()) same |= LAW;
+  const unsigned char other = c.adhesion.active() ? LAW : 0;
+  if (same & LAW || other) {
+    any_law = true;
+    if (atom->molecular != Atom::ATOMIC) {
+      // bonded wall neighbours must be told apart (special bits) or left out of the list
+      for (int level = 1; level <= 3; level++)
+        if (force->special_lj[level] == 1.0 && force->special_coul[level] == 1.0)
+          error->all(FLERR, "Pair plantcell/sph: special_bonds lj/coul 1.0 (1-{} neighbours) hides "
+                     "bonded wall pairs from the wall contact laws; use the default "
+                     "special_bonds lj/coul 0 0 0 or any weight other than 1", level + 1);
+    }
+  }
+  if (c.alpha > 0.0 && (same & SPH)) any_artvisc = true;
+  const double c_mean = 0.5 * (std::sqrt(types[i].bulk_modulus / types[i].rho0) +
+                               std::sqrt(types[j].bulk_modulus / types[j].rho0));
+  const int ji = pair_index(j, i);
+  for (int k : {ij, ji}) {
+    terms_same[k] = same;
+    terms_other[k] = other;
+    law_same[k] = lsame;
+    law_other[k] = c.adhesion;
+    visc2[k] = 2.0 * c.viscosity;
+    alpha_c[k] = c.alpha * c_mean;
+  }
+
+  double cut = (same & SPH) ? KERNEL_SUPPORT * h : 0.0;
+  if (lsame.active()) cut = MAX(cut, lsame.cutoff);
+  if (c.adhesion.active()) cut = MAX(cut, c.adhesion.cutoff);
+  return cut;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPlantCellSPH::set_slab_thickness(double t)
+{
+  if (t <= 0.0) error->all(FLERR, "Pair plantcell/sph: slab thickness {} must be > 0", t);
+  thickness = t;
+  if (domain->dimension == 2) inv_thickness = 1.0 / t;
+}
+
+/* ----------------------------------------------------------------------
+   pressure and P/rho^2 of every local and ghost atom, once per step
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::update_pressure()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(atom_pressure);
+    memory->destroy(p_over_rho2);
+    memory->create(atom_pressure, nmax, "plantcell/sph:pressure");
+    memory->create(p_over_rho2, nmax, "plantcell/sph:p_over_rho2");
+  }
+  const double *rho = atom->rho;
+  const int *type = atom->type;
+  for (int i = 0; i < nall; i++) {
+    const int t = type[i];
+    if (types[t].role == NO_ROLE) {
+      atom_pressure[i] = p_over_rho2[i] = 0.0;
+      continue;
+    }
+    if (!(rho[i] > 0.0))
+      error->one(FLERR, "Pair plantcell/sph: atom {} (type {}) has density {}: set the densities "
+                 "(e.g. 'set group all sph/rho RHO0')", atom->tag[i], t, rho[i]);
+    const double p = eos[t].pressure(rho[i]);
+    atom_pressure[i] = p;
+    p_over_rho2[i] = p / (rho[i] * rho[i]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPlantCellSPH::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  update_pressure();
+  const NeighList *l = external_list ? external_list : list;
+  with_kernel(kernel, h, domain->dimension, [&](const auto &w) { dispatch(w, l); });
+  if (eflag) tally_elastic_energy(l);
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class K>
+void PairPlantCellSPH::dispatch(const BoundKernel<K> &w, const NeighList *l)
+{
+  if (any_artvisc) {
+    if (any_law) {
+      if (evflag) eval<K, true, true, true>(w, l);
+      else eval<K, true, true, false>(w, l);
+    } else {
+      if (evflag) eval<K, true, false, true>(w, l);
+      else eval<K, true, false, false>(w, l);
+    }
+  } else {
+    if (any_law) {
+      if (evflag) eval<K, false, true, true>(w, l);
+      else eval<K, false, true, false>(w, l);
+    } else {
+      if (evflag) eval<K, false, false, true>(w, l);
+      else eval<K, false, false, false>(w, l);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the pair loop on a half list; with newton off, pairs with a ghost are computed on both ranks
+   and each updates its own atom; with newton on, drho of ghosts is reverse-communicated by the
+   sph atom style
+------------------------------------------------------------------------- */
+
+template <class K, bool ARTVISC, bool LAWS, bool EVFLAG>
+void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
+{
+  const double *const *x = atom->x;
+  const double *const *v = atom->vest;
+  double *const *f = atom->f;
+  const double *rho = atom->rho;
+  double *drho = atom->drho;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const tagint *mol = atom->molecule;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int ntp1 = atom->ntypes + 1;
+  const double inv_t = inv_thickness;
+  const double h_art = w.h, eta_sq = 0.01 * w.h * w.h;
+
+  const int inum = l->inum;
+  const int *ilist = l->ilist;
+  const int *numneigh = l->numneigh;
+  int *const *firstneigh = l->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
+    const int itype = type[i];
+    const double mi = rmass ? rmass[i] : mass[itype];
+    const double rhoi = rho[i], pri = p_over_rho2[i];
+    const tagint moli = mol ? mol[i] : 0;
+    const unsigned char *same_row = &terms_same[itype * ntp1];
+    const unsigned char *other_row = &terms_other[itype * ntp1];
+    const double *cutsq_row = cutsq[itype];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
+
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj];
+      const int special = sbmask(j);
+      j &= NEIGHMASK;
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const int jtype = type[j];
+      if (rsq >= cutsq_row[jtype]) continue;
+      const bool same = !mol || mol[j] == moli;
+      const unsigned char terms = same ? same_row[jtype] : other_row[jtype];
+      if (!terms) continue;
+
+      const double r = std::sqrt(rsq);
+      double fpair = 0.0;    // central part: F_i += fpair * (x_i - x_j)
+      double fvisc = 0.0;    // viscous part: F_i += fvisc * (v_i - v_j)
+      double evdwl = 0.0;
+      if ((terms & SPH) && rsq < w.cutoff_sq) {
+        const double mj = rmass ? rmass[j] : mass[jtype];
+        const double rhoj = rho[j];
+        const double gradw = w.dwdr(r) / r;    // grad_i W = gradw * (x_i - x_j)
+        const double dvx = vxi - v[j][0], dvy = vyi - v[j][1], dvz = vzi - v[j][2];
+        const double dvdotr = dvx * dx + dvy * dy + dvz * dz;
+        const double mm = inv_t * mi * mj * gradw;
+        double pterm = pri + p_over_rho2[j];
+        if (ARTVISC && dvdotr < 0.0) {
+          const double mu_ij = h_art * dvdotr / (rsq + eta_sq);
+          pterm -= alpha_c[itype * ntp1 + jtype] * mu_ij * 2.0 / (rhoi + rhoj);
+        }
+        fpair = -mm * pterm;
+        fvisc = mm * visc2[itype * ntp1 + jtype] / (rhoi * rhoj);
+        const double ddrho = inv_t * dvdotr * gradw;
+        drhoi += mj * ddrho;
+        if (newton_pair || j < nlocal) drho[j] += mi * ddrho;
+        // viscous force along v_ij: tallied as a pair force vector below
+        if (LAWS && (terms & LAW) && !special) {
+          const ContactLaw &law = same ? law_same[itype * ntp1 + jtype] : law_other[itype * ntp1 + jtype];
+          if (r < law.cutoff) {
+            fpair += law.fpair(r);
+            if (EVFLAG && eflag_either) evdwl = law.energy(r);
+          }
+        }
+        const double fx = fpair * dx + fvisc * dvx;
+        const double fy = fpair * dy + fvisc * dvy;
+        const double fz = fpair * dz + fvisc * dvz;
+        fxi += fx;
+        fyi += fy;
+        fzi += fz;
+        if (newton_pair || j < nlocal) {
+          f[j][0] -= fx;
+          f[j][1] -= fy;
+          f[j][2] -= fz;
+        }
+        if (EVFLAG) ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, dx, dy, dz);
+      } else if (LAWS && (terms & LAW) && !special) {
+        const ContactLaw &law = same ? law_same[itype * ntp1 + jtype] : law_other[itype * ntp1 + jtype];
+        if (r >= law.cutoff) continue;
+        fpair = law.fpair(r);
+        fxi += fpair * dx;
+        fyi += fpair * dy;
+        fzi += fpair * dz;
+        if (newton_pair || j < nlocal) {
+          f[j][0] -= fpair * dx;
+          f[j][1] -= fpair * dy;
+          f[j][2] -= fpair * dz;
+        }
+        if (EVFLAG)
+          ev_tally(i, j, nlocal, newton_pair, eflag_either ? law.energy(r) : 0.0, 0.0, fpair, dx,
+                   dy, dz);
+      }
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
+    drho[i] += drhoi;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   elastic energy of the compressed fluid, sum_i m_i e(rho_i) over local atoms: the potential
+   energy of the SPH pressure forces
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::tally_elastic_energy(const NeighList *l)
+{
+  const double *rho = atom->rho;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  for (int ii = 0; ii < l->inum; ii++) {
+    const int i = l->ilist[ii];
+    const int t = type[i];
+    const double e = (rmass ? rmass[i] : mass[t]) * eos[t].specific_energy(rho[i]);
+    if (eflag_global) eng_vdwl += e;
+    if (eflag_atom) eatom[i] += e;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPlantCellSPH::setup()
+{
+  check_timestep();
+}
+
+/* ----------------------------------------------------------------------
+   the stable time steps of the fluid, the contact laws and (through PlantCell::WallModel and
+   BendingModel) the wall; print them when they or dt change, refuse a larger dt
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::check_timestep()
+{
+  const int nlocal = atom->nlocal;
+  const int *type = atom->type;
+  double local[3] = {0.0, 0.0, 0.0};    // max c^2, max v^2, -min mass
+  local[2] = -1e300;
+  for (int i = 0; i < nlocal; i++) {
+    const int t = type[i];
+    if (types[t].role == NO_ROLE) continue;
+    local[0] = MAX(local[0], eos[t].sound_speed_sq(atom->rho[i]));
+    const double *vi = atom->v[i];
+    local[1] = MAX(local[1], vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]);
+    local[2] = MAX(local[2], -(atom->rmass ? atom->rmass[i] : atom->mass[t]));
+  }
+  double global[3];
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MAX, world);
+  const double c_max = std::sqrt(global[0]), v_max = std::sqrt(global[1]), m_min = -global[2];
+
+  const int n = atom->ntypes;
+  double alpha_max = 0.0, dt_viscous = NO_TIMESTEP_LIMIT, k_max = 0.0;
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      const int ij = pair_index(i, j);
+      if (types[i].role == NO_ROLE || types[j].role == NO_ROLE) continue;
+      if (terms_same[ij] & SPH) {
+        alpha_max = MAX(alpha_max, coeffs[ij].alpha);
+        dt_viscous = MIN(dt_viscous, viscous_timestep_limit(h, MIN(types[i].rho0, types[j].rho0),
+                                                            coeffs[ij].viscosity));
+      }
+      if (terms_same[ij] & LAW) k_max = MAX(k_max, law_same[ij].stiffness());
+      if (terms_other[ij] & LAW) k_max = MAX(k_max, law_other[ij].stiffness());
+    }
+  const double dt_acoustic = acoustic_timestep_limit(h, c_max, alpha_max, v_max);
+  // two particles of the smallest mass on one contact spring: reduced mass m/2
+  const double dt_contact = m_min > 0.0 ? spring_timestep_limit(k_max, 0.5 * m_min) : NO_TIMESTEP_LIMIT;
+
+  double dt_wall = NO_TIMESTEP_LIMIT, dt_bend = NO_TIMESTEP_LIMIT;
+  std::vector<Bond *> bonds;
+  if (auto hybrid = dynamic_cast<BondHybrid *>(force->bond))
+    bonds.assign(hybrid->styles, hybrid->styles + hybrid->nstyles);
+  else if (force->bond)
+    bonds.push_back(force->bond);
+  for (Bond *b : bonds)
+    if (auto wall = dynamic_cast<WallModel *>(b)) dt_wall = MIN(dt_wall, wall->timestep_limit());
+  std::vector<Angle *> angles;
+  if (auto hybrid = dynamic_cast<AngleHybrid *>(force->angle))
+    angles.assign(hybrid->styles, hybrid->styles + hybrid->nstyles);
+  else if (force->angle)
+    angles.push_back(force->angle);
+  for (Angle *a : angles)
+    if (auto bend = dynamic_cast<BendingModel *>(a)) dt_bend = MIN(dt_bend, bend->timestep_limit());
+
+  const double dt_min = MIN(MIN(MIN(dt_acoustic, dt_viscous), dt_contact), MIN(dt_wall, dt_bend));
+  const double dt = update->dt;
+  auto fmt_limit = [](double t) { return t == NO_TIMESTEP_LIMIT ? std::string("none") : fmt::format("{:.4g}", t); };
+  const std::string limits = fmt::format(
+      "acoustic 0.25 h/(c_max (1 + 1.2 alpha) + v_max) = {} (c_max = {:.4g}, v_max = {:.4g}), "
+      "viscous 0.125 h^2 rho0/mu = {}, contact laws {}, wall springs {}, bending {}",
+      fmt_limit(dt_acoustic), c_max, v_max, fmt_limit(dt_viscous), fmt_limit(dt_contact),
+      fmt_limit(dt_wall), fmt_limit(dt_bend));
+  if (comm->me == 0 && dt != printed_dt)
+    utils::logmesg(lmp, "Pair plantcell/sph time-step limits: {}; dt = {}\n", limits, dt);
+  printed_dt = dt;
+  if (dt > dt_min) {
+    if (dt_check)
+      error->all(FLERR, "Pair plantcell/sph: time step {} exceeds the stable limit {:.4g} ({}); "
+                 "reduce the timestep, or override with pair_style plantcell/sph ... dt_check no",
+                 dt, dt_min, limits);
+    else if (comm->me == 0)
+      error->warning(FLERR, "Pair plantcell/sph: time step {} exceeds the stable limit {:.4g} "
+                     "(dt_check no)", dt, dt_min);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   settings, types and type-pair coefficients as one record (restart files)
+------------------------------------------------------------------------- */
+
+std::vector<double> PairPlantCellSPH::pack_parameters() const
+{
+  std::vector<double> buf = {(double) PARAMETER_FORMAT, h, (double) kernel, thickness,
+                             (double) eos_kind, gamma, p_background, (double) dt_check};
+  const int n = atom->ntypes;
+  for (int i = 1; i <= n; i++) {
+    buf.push_back(types[i].role);
+    buf.push_back(types[i].rho0);
+    buf.push_back(types[i].bulk_modulus);
+  }
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      const PairCoeffs &c = coeffs[pair_index(i, j)];
+      buf.push_back(setflag[i][j]);
+      buf.push_back(c.viscosity);
+      buf.push_back(c.alpha);
+      for (const ContactLaw *l : {&c.boundary, &c.contact, &c.adhesion})
+        buf.insert(buf.end(), {l->depth, l->r0, l->cutoff, (double) l->p1, (double) l->p2});
+    }
+  return buf;
+}
+
+void PairPlantCellSPH::unpack_parameters(const std::vector<double> &buf)
+{
+  size_t k = 0;
+  if ((int) buf[k++] != PARAMETER_FORMAT)
+    error->all(FLERR, "Pair plantcell/sph: restart record format {} is not {}", buf[0],
+               PARAMETER_FORMAT);
+  h = buf[k++];
+  kernel = (KernelKind) (int) buf[k++];
+  thickness = buf[k++];
+  eos_kind = (EOSKind) (int) buf[k++];
+  gamma = buf[k++];
+  p_background = buf[k++];
+  dt_check = (int) buf[k++];
+  if (!allocated) allocate();
+  const int n = atom->ntypes;
+  for (int i = 1; i <= n; i++) {
+    types[i].role = (int) buf[k++];
+    types[i].rho0 = buf[k++];
+    types[i].bulk_modulus = buf[k++];
+  }
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      PairCoeffs &c = coeffs[pair_index(i, j)];
+      setflag[i][j] = (int) buf[k++];
+      c.viscosity = buf[k++];
+      c.alpha = buf[k++];
+      for (ContactLaw *l : {&c.boundary, &c.contact, &c.adhesion}) {
+        l->depth = buf[k++];
+        l->r0 = buf[k++];
+        l->cutoff = buf[k++];
+        l->p1 = (int) buf[k++];
+        l->p2 = (int) buf[k++];
+      }
+    }
+}
+
+void PairPlantCellSPH::write_restart(FILE *fp)
+{
+  const std::vector<double> buf = pack_parameters();
+  const int n = (int) buf.size();
+  fwrite(&n, sizeof(int), 1, fp);
+  fwrite(buf.data(), sizeof(double), n, fp);
+}
+
+void PairPlantCellSPH::read_restart(FILE *fp)
+{
+  int n = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  std::vector<double> buf(n);
+  if (comm->me == 0) utils::sfread(FLERR, buf.data(), sizeof(double), n, fp, nullptr, error);
+  MPI_Bcast(buf.data(), n, MPI_DOUBLE, 0, world);
+  unpack_parameters(buf);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPlantCellSPH::memory_usage()
+{
+  return 2.0 * nmax * sizeof(double) + (double) coeffs.size() * sizeof(PairCoeffs);
+}

@@ -1,0 +1,113 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(plantcell/sph,PairPlantCellSPH);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_PLANTCELL_SPH_H
+#define LMP_PAIR_PLANTCELL_SPH_H
+
+#include "pair.h"
+#include "plantcell_eos.h"
+#include "plantcell_kernel.h"
+#include "plantcell_model.h"
+#include "plantcell_wall_contact.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
+ public:
+  PairPlantCellSPH(class LAMMPS *);
+  ~PairPlantCellSPH() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void setup() override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  double memory_usage() override;
+
+  // PlantCell::FluidModel
+  double slab_thickness() const override { return thickness; }
+  void set_slab_thickness(double t) override;
+  double smoothing_length() const override { return h; }
+  const double *pressure() const override { return atom_pressure; }
+  double reference_density(int type) const override { return types[type].rho0; }
+
+  // FN-SPH (fix plantcell/fn): evaluate on this half list (same newton convention as the pair's
+  // own list) instead of LAMMPS's; nullptr returns to LAMMPS's list
+  void use_neighbor_list(class NeighList *external) { external_list = external; }
+
+  enum Role { NO_ROLE = 0, FLUID = 1, WALL = 2 };
+  // terms of a type pair, separately for the same cell and for different cells
+  enum Term : unsigned char { SPH = 1, LAW = 2 };
+
+ private:
+  struct TypeProps {
+    int role = NO_ROLE;
+    double rho0 = 0.0, bulk_modulus = 0.0;
+  };
+  struct PairCoeffs {
+    double viscosity = 0.0;    // dynamic viscosity mu of the Morris term
+    double alpha = 0.0;        // Monaghan artificial viscosity
+    PlantCell::ContactLaw boundary, contact, adhesion;
+  };
+
+  // settings
+  double h;                   // smoothing length; kernel support (cutoff) 2h
+  PlantCell::KernelKind kernel;
+  double thickness;           // slab thickness T (2-D)
+  PlantCell::EOSKind eos_kind;
+  double gamma, p_background;
+  int dt_check;
+
+  // coefficients, index type (1..ntypes) or pair_index(i, j)
+  std::vector<TypeProps> types;
+  std::vector<PairCoeffs> coeffs;
+
+  // derived at init, per pair_index(i, j)
+  std::vector<PlantCell::EOS> eos;               // per type
+  std::vector<unsigned char> terms_same, terms_other;
+  std::vector<PlantCell::ContactLaw> law_same, law_other;
+  std::vector<double> visc2;                      // 2 mu
+  std::vector<double> alpha_c;                    // alpha * mean sound speed of the type pair
+  bool any_artvisc, any_law;
+  double inv_thickness;
+  bool info_printed;
+  double printed_dt;
+
+  // per-atom, local + ghost
+  int nmax;
+  double *atom_pressure, *p_over_rho2;
+
+  class NeighList *external_list;
+
+  int ntypes_p1;    // atom->ntypes + 1 at allocation: row length of the per-type-pair arrays
+  int pair_index(int i, int j) const { return i * ntypes_p1 + j; }
+  void allocate();
+  void apply_keywords(int i, int j, int narg, char **arg, bool diagonal);
+  void read_parameter_file(const std::string &file, const std::vector<std::string> &names);
+  void update_pressure();
+  void tally_elastic_energy(const class NeighList *l);
+  void check_timestep();
+  std::vector<double> pack_parameters() const;
+  void unpack_parameters(const std::vector<double> &buf);
+
+  template <class K> void dispatch(const PlantCell::BoundKernel<K> &w, const class NeighList *l);
+  template <class K, bool ARTVISC, bool LAWS, bool EVFLAG>
+  void eval(const PlantCell::BoundKernel<K> &w, const class NeighList *l);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

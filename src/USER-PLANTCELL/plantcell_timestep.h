@@ -1,0 +1,41 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-PLANTCELL: stable explicit time steps of the model's parts (DESIGN section 2).
+     acoustic CFL   dt <= 0.25 h / (c_max (1 + 1.2 alpha) + v_max)    (Monaghan 1992, with the
+                                                                       artificial viscosity alpha)
+     viscous        dt <= 0.125 h^2 rho0 / mu                          (Morris et al. 1997)
+     spring         dt <= 0.2 * 2 / omega,  omega = sqrt(k / m)        (harmonic oscillator: 2/omega
+                                                                       is the Verlet bound, 0.2 a
+                                                                       safety factor)
+   h is the smoothing length (kernel support 2h).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PLANTCELL_TIMESTEP_H
+#define LMP_PLANTCELL_TIMESTEP_H
+
+#include <cmath>
+#include <limits>
+
+namespace PlantCell {
+
+constexpr double NO_TIMESTEP_LIMIT = std::numeric_limits<double>::infinity();
+
+inline double acoustic_timestep_limit(double h, double c_max, double alpha_max, double v_max)
+{
+  const double speed = c_max * (1.0 + 1.2 * alpha_max) + v_max;
+  return speed > 0.0 ? 0.25 * h / speed : NO_TIMESTEP_LIMIT;
+}
+
+inline double viscous_timestep_limit(double h, double rho0, double viscosity)
+{
+  return viscosity > 0.0 ? 0.125 * h * h * rho0 / viscosity : NO_TIMESTEP_LIMIT;
+}
+
+// k: spring stiffness (force/length), m: the oscillating mass (reduced mass of a pair)
+inline double spring_timestep_limit(double k, double m)
+{
+  return k > 0.0 ? 0.2 * 2.0 / std::sqrt(k / m) : NO_TIMESTEP_LIMIT;
+}
+
+}    // namespace PlantCell
+
+#endif
