@@ -57,6 +57,7 @@ PairPlantCellSPH::PairPlantCellSPH(LAMMPS *lmp) :
 {
   restartinfo = 1;
   single_enable = 0;
+  comm_forward = 3;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -186,12 +187,13 @@ void PairPlantCellSPH::coeff(int narg, char **arg)
 
 /* ----------------------------------------------------------------------
    the keywords of one pair_coeff (or parameter file) line for the type pair (i, j); type
-   keywords (fluid, wall) set type i and need a diagonal pair
+   keywords (fluid, wall) set type i and need a diagonal pair; nothing changes on an error
 ------------------------------------------------------------------------- */
 
 void PairPlantCellSPH::apply_keywords(int i, int j, int narg, char **arg, bool diagonal)
 {
-  PairCoeffs &c = coeffs[pair_index(i, j)];
+  PairCoeffs c = coeffs[pair_index(i, j)];
+  TypeProps t = types[i];
   int iarg = 0;
   auto number = [&](int k) {
     if (iarg + k >= narg)
@@ -227,7 +229,6 @@ void PairPlantCellSPH::apply_keywords(int i, int j, int narg, char **arg, bool d
     if (key == "fluid" || key == "wall") {
       if (!diagonal)
         error->all(FLERR, "Pair coeff plantcell/sph: '{}' sets a type: use it with I = J", key);
-      TypeProps &t = types[i];
       t.role = key == "fluid" ? FLUID : WALL;
       t.rho0 = number(1);
       t.bulk_modulus = number(2);
@@ -254,6 +255,8 @@ void PairPlantCellSPH::apply_keywords(int i, int j, int narg, char **arg, bool d
     } else
       error->all(FLERR, "Pair coeff plantcell/sph: unknown keyword '{}'", key);
   }
+  coeffs[pair_index(i, j)] = c;
+  types[i] = t;
 }
 
 /* ----------------------------------------------------------------------
@@ -472,6 +475,8 @@ void PairPlantCellSPH::update_pressure()
 void PairPlantCellSPH::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  // fix sph sets vest = v in setup_pre_force, after the ghosts were sent: refresh them
+  if (update->setupflag) PlantCellCompat::forward_comm(comm, this);
   update_pressure();
   const NeighList *l = external_list ? external_list : list;
   with_kernel(kernel, h, domain->dimension, [&](const auto &w) { dispatch(w, l); });
@@ -517,7 +522,7 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
   double *const *f = atom->f;
   const double *rho = atom->rho;
   double *drho = atom->drho;
-  const double *rmass = atom->rmass;
+  const double *rmass = atom->rmass_flag ? atom->rmass : nullptr;
   const double *mass = atom->mass;
   const int *type = atom->type;
   const tagint *mol = atom->molecule;
@@ -624,6 +629,33 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
   }
 }
 
+/* ---------------------------------------------------------------------- */
+
+int PairPlantCellSPH::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                        int * /*pbc*/)
+{
+  const double *const *vest = atom->vest;
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const double *v = vest[list[k]];
+    buf[m++] = v[0];
+    buf[m++] = v[1];
+    buf[m++] = v[2];
+  }
+  return m;
+}
+
+void PairPlantCellSPH::unpack_forward_comm(int n, int first, double *buf)
+{
+  double **vest = atom->vest;
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    vest[i][0] = buf[m++];
+    vest[i][1] = buf[m++];
+    vest[i][2] = buf[m++];
+  }
+}
+
 /* ----------------------------------------------------------------------
    elastic energy of the compressed fluid, sum_i m_i e(rho_i) over local atoms: the potential
    energy of the SPH pressure forces
@@ -632,7 +664,7 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
 void PairPlantCellSPH::tally_elastic_energy(const NeighList *l)
 {
   const double *rho = atom->rho;
-  const double *rmass = atom->rmass;
+  const double *rmass = atom->rmass_flag ? atom->rmass : nullptr;
   const double *mass = atom->mass;
   const int *type = atom->type;
   for (int ii = 0; ii < l->inum; ii++) {
@@ -668,7 +700,7 @@ void PairPlantCellSPH::check_timestep()
     local[0] = MAX(local[0], eos[t].sound_speed_sq(atom->rho[i]));
     const double *vi = atom->v[i];
     local[1] = MAX(local[1], vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]);
-    local[2] = MAX(local[2], -(atom->rmass ? atom->rmass[i] : atom->mass[t]));
+    local[2] = MAX(local[2], -(atom->rmass_flag ? atom->rmass[i] : atom->mass[t]));
   }
   double global[3];
   MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MAX, world);

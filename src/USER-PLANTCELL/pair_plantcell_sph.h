@@ -35,6 +35,8 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   double memory_usage() override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
 
   // PlantCell::FluidModel
   double slab_thickness() const override { return thickness; }
