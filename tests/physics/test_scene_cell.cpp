@@ -331,6 +331,25 @@ TEST_F(SceneCell, NewtonBondOffAndBondStyleGiveTheSameMetrics)
   }
 }
 
+TEST_F(SceneCell, PressureAndWallForceTheoryFromTheFluidModel)
+{
+  // fluid 1 % over-dense with a linear EOS of K = 19 MPa: P = 190 kPa in every fluid particle;
+  // h and T come from the pair style
+  command(box(150.0) + "plantcell/create single\nspecial_bonds lj/coul 1.0 1.0 1.0\n"
+          "pair_style plantcell/sph h 6.563 thickness 100.0 dt_check no\n"
+          "pair_coeff 1 1 fluid 1.0 1.9e4\npair_coeff 2 2 wall 1.0 1.9e4\npair_coeff 1 2 viscosity 1.0\n"
+          "bond_style harmonic\nbond_coeff 1 1000.0 5.0\n"
+          "set type 1 sph/rho 1.01\ncompute c all plantcell/cell\nrun 0 post no");
+  const auto r = row(1);
+  EXPECT_NEAR(r[C::PRESSURE], 190.0, 1e-9);
+  EXPECT_NEAR(r[C::DENSITY], 1.01, 1e-14);
+  const double theory = 190.0 * 0.5 * D * 100.0;    // nN: P r T (the seed: 1.531 mN at 187 kPa)
+  EXPECT_NEAR(r[C::FORCE_THEORY], theory, 1e-9 * theory);
+  const double tension = 2000.0 * (WallPolygon{CellShape::CIRCLE, 96, D}.spacing() - 5.0);
+  EXPECT_NEAR(r[C::CONSISTENCY], (tension - theory) / theory, 1e-9);
+  EXPECT_NEAR(global(C::NEIGH_AVE), 17.66, 0.01);    // h from the pair: 2h = 13.126 um
+}
+
 TEST_F(SceneCell, BadInputIsAnError)
 {
   command(box(150.0));
