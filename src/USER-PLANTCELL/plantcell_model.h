@@ -12,6 +12,10 @@
 #ifndef LMP_PLANTCELL_MODEL_H
 #define LMP_PLANTCELL_MODEL_H
 
+namespace LAMMPS_NS {
+class NeighList;
+}
+
 namespace PlantCell {
 
 // pair_style plantcell/sph: the cell fluid and its coupling to the walls
@@ -55,6 +59,17 @@ class BendingModel {
  public:
   // largest stable explicit time step of the bending springs, over all ranks (collective call)
   virtual double timestep_limit() = 0;
+};
+
+// fix plantcell/fn: fixed neighbourhoods. The pair style takes this half list (local indices,
+// special bits encoded as in LAMMPS lists, newton_pair respected) instead of requesting its own;
+// it is rebuilt by the fix after every re-neighbouring, before forces are computed.
+class NeighborProvider {
+ protected:
+  ~NeighborProvider() = default;    // not deleted through the interface
+
+ public:
+  virtual LAMMPS_NS::NeighList *neighbor_list() = 0;
 };
 
 }    // namespace PlantCell
