@@ -1,0 +1,96 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-PLANTCELL: drying laws (quasi-static stages of normalised moisture x = X/X0).
+
+   X is the moisture content on a dry basis (water mass / dry-solid mass); x = 1 is fresh tissue.
+   With the solids fraction s of the fresh tissue on a wet basis (apple: s ~ 0.14), the water mass
+   is x times the fresh water mass, so the protoplasm mass follows
+       m(x)/m0 = s + (1 - s) x.
+   Every law here is a pure function of x (and of its parameters), so the stage state depends only
+   on the schedule, never on the path - a restart mid-schedule continues identically.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PLANTCELL_DRYING_H
+#define LMP_PLANTCELL_DRYING_H
+
+#include <cmath>
+#include <vector>
+
+namespace PlantCell {
+
+// fluid mass relative to the fresh mass
+inline double mass_ratio(double x, double solids_fraction)
+{
+  return solids_fraction + (1.0 - solids_fraction) * x;
+}
+
+// out-of-plane slab thickness relative to the fresh one:
+//   plane strain: T = T0; isotropic shrinkage: T/T0 = (V/V0)^(1/3) with V = A T, i.e.
+//   T/T0 = (A/A0)^(1/2)
+enum class ThicknessLaw { PLANE_STRAIN, ISOTROPIC };
+inline double thickness_ratio(ThicknessLaw law, double area_ratio)
+{
+  return law == ThicknessLaw::ISOTROPIC ? std::sqrt(area_ratio) : 1.0;
+}
+
+// wall rest length relative to the fresh one: linear contraction by `contraction` at x = 0
+//   l0(x)/l0(1) = 1 - contraction (1 - x)
+inline double rest_length_factor(double x, double contraction)
+{
+  return 1.0 - contraction * (1.0 - x);
+}
+
+// wall stiffness relative to the fresh one: linear stiffening by `stiffening` at x = 0
+//   k(x)/k(1) = 1 + stiffening (1 - x)
+inline double stiffness_factor(double x, double stiffening)
+{
+  return 1.0 + stiffening * (1.0 - x);
+}
+
+// a drying schedule is a strictly decreasing list of x in (0, 1]; returns the index of the first
+// bad entry, or -1 if the schedule is valid
+inline int invalid_schedule_entry(const std::vector<double> &schedule)
+{
+  for (size_t k = 0; k < schedule.size(); k++) {
+    if (!(schedule[k] > 0.0 && schedule[k] <= 1.0)) return (int) k;
+    if (k > 0 && !(schedule[k] < schedule[k - 1])) return (int) k;
+  }
+  return schedule.empty() ? 0 : -1;
+}
+
+// Stage convergence: the kinetic energy has decayed below `ke_tolerance` times its largest value
+// in the stage, and the tracked metric changed by less than `metric_tolerance` (relative) over
+// the last check interval. Never a fixed step count alone.
+class StageConvergence {
+ public:
+  StageConvergence(double ke_tolerance, double metric_tolerance) :
+      ke_tol(ke_tolerance), metric_tol(metric_tolerance)
+  {
+  }
+  void start()
+  {
+    ke_peak = 0.0;
+    have_metric = false;
+  }
+  // feed one check; returns true when converged
+  bool update(double kinetic_energy, double metric)
+  {
+    if (kinetic_energy > ke_peak) ke_peak = kinetic_energy;
+    bool settled = false;
+    if (have_metric) {
+      const double scale = std::max(std::fabs(previous_metric), 1e-300);
+      settled = std::fabs(metric - previous_metric) / scale < metric_tol;
+    }
+    previous_metric = metric;
+    have_metric = true;
+    return settled && kinetic_energy <= ke_tol * ke_peak;
+  }
+
+ private:
+  double ke_tol, metric_tol;
+  double ke_peak = 0.0, previous_metric = 0.0;
+  bool have_metric = false;
+};
+
+}    // namespace PlantCell
+
+#endif

@@ -1,0 +1,59 @@
+// Drying laws: mass bookkeeping, thickness, wall contraction and stiffening, schedules,
+// stage convergence.
+#include "plantcell_drying.h"
+
+#include <gtest/gtest.h>
+
+using namespace PlantCell;
+
+TEST(DryingLaws, MassFollowsWaterPlusSolids)
+{
+  // apple, 14 % solids on a wet basis: at x = 0.2 the protoplasm keeps 0.14 + 0.86 * 0.2
+  EXPECT_DOUBLE_EQ(mass_ratio(1.0, 0.14), 1.0);
+  EXPECT_NEAR(mass_ratio(0.2, 0.14), 0.312, 1e-15);
+  EXPECT_DOUBLE_EQ(mass_ratio(0.0, 0.14), 0.14);
+  // the moisture content on a dry basis is (m - m_solid)/m_solid: x times the fresh X0
+  const double s = 0.14, X0 = (1.0 - s) / s;
+  for (double x : {1.0, 0.8, 0.37, 0.05}) {
+    const double m = mass_ratio(x, s);
+    EXPECT_NEAR((m - s) / s, x * X0, 1e-13);
+  }
+}
+
+TEST(DryingLaws, ThicknessLaws)
+{
+  EXPECT_DOUBLE_EQ(thickness_ratio(ThicknessLaw::PLANE_STRAIN, 0.4), 1.0);
+  // isotropic: the volume A T scales as (T/T0)^3
+  const double a = 0.4, t = thickness_ratio(ThicknessLaw::ISOTROPIC, a);
+  EXPECT_NEAR(a * t, t * t * t, 1e-15);
+}
+
+TEST(DryingLaws, WallContractionAndStiffening)
+{
+  EXPECT_DOUBLE_EQ(rest_length_factor(1.0, 0.3), 1.0);
+  EXPECT_NEAR(rest_length_factor(0.2, 0.3), 0.76, 1e-15);
+  EXPECT_DOUBLE_EQ(stiffness_factor(1.0, 2.0), 1.0);
+  EXPECT_NEAR(stiffness_factor(0.4, 2.0), 2.2, 1e-15);
+}
+
+TEST(DryingLaws, SchedulesMustDecreaseWithinUnitInterval)
+{
+  EXPECT_EQ(invalid_schedule_entry({1.0, 0.8, 0.6, 0.4, 0.2}), -1);
+  EXPECT_EQ(invalid_schedule_entry({1.0, 0.5, 0.05}), -1);
+  EXPECT_EQ(invalid_schedule_entry({1.0, 0.8, 0.8}), 2);
+  EXPECT_EQ(invalid_schedule_entry({1.0, 0.9, 1.2}), 2);
+  EXPECT_EQ(invalid_schedule_entry({0.6, 0.0}), 1);
+  EXPECT_EQ(invalid_schedule_entry({}), 0);
+}
+
+TEST(DryingLaws, StageConvergenceNeedsBothCriteria)
+{
+  StageConvergence c(1e-6, 1e-4);
+  c.start();
+  EXPECT_FALSE(c.update(1.0, 100.0));       // first check: no metric history
+  EXPECT_FALSE(c.update(1e-7, 90.0));       // kinetic energy low, metric still moving
+  EXPECT_FALSE(c.update(1e-3, 90.0001));    // metric settled, kinetic energy too high
+  EXPECT_TRUE(c.update(1e-7, 90.0002));     // both
+  c.start();                                // a new stage forgets the old peak
+  EXPECT_FALSE(c.update(1e-7, 90.0002));
+}
