@@ -3,7 +3,8 @@
 # particles, cutoff (kernel support 2h = 12 um) and neighbour list, in one lmp invocation:
 # a periodic 2-D patch of fluid (60 x 60 = 3600 particles, spacing 5 um, density perturbed by
 # 0.3 %), 300 steps each, one core. Reported: the Pair time of LAMMPS's timing breakdown divided by
-# (steps x half-list pairs); the list is the same for every style.
+# (steps x half-list pairs); the list is the same for every style. Each style runs 3 times,
+# interleaved, and the fastest run counts (the machine is shared).
 #   tools/bench_pair.sh [path/to/lmp]          (default: build/lammps/lmp)
 # Not a test: numbers depend on the machine; keep it short on shared machines.
 set -euo pipefail
@@ -40,7 +41,7 @@ print           "BENCH $1"
 run             $steps
 IN
 }
-{
+for repeat in 1 2 3; do
   # plantcell/sph: slab masses (T = 100 um), volumetric density 1 pg/um^3
   block "plantcell/sph cubic" 2500.0 "pair_style plantcell/sph h 6.0 thickness 100.0
 pair_coeff 1 1 fluid 1.0 1.9e4 viscosity 1.0"
@@ -49,18 +50,22 @@ pair_coeff 1 1 fluid 1.0 1.9e4 viscosity 1.0"
   # sph/taitwater/morris: areal masses and densities (LAMMPS's 2-D convention), cutoff 12 um
   block "sph/taitwater/morris" 25.0 "pair_style sph/taitwater/morris
 pair_coeff 1 1 1.0 137.8 1.0 12.0"
-} > "$work/in.bench"
+done > "$work/in.bench"
 (cd "$work" && "$lmp" -in in.bench -log log.bench -screen none)
 
 /usr/bin/python3 - "$work/log.bench" "$steps" <<'PY'
 import re, sys
 text = open(sys.argv[1]).read()
 steps = int(sys.argv[2])
-results = []
+best = {}
 for block in re.split(r"^BENCH ", text, flags=re.M)[1:]:
     label = block.splitlines()[0].strip()
     pair = float(re.search(r"^Pair\s*\|\s*([0-9.eE+-]+)", block, re.M).group(1))
     pairs = int(re.search(r"Total # of neighbors = (\d+)", block).group(1))
+    if label not in best or pair < best[label][0]:
+        best[label] = (pair, pairs)
+results = []
+for label, (pair, pairs) in best.items():
     ns = pair / (steps * pairs) * 1e9
     results.append((label, pair, pairs, ns))
     print(f"{label:24s} Pair {pair:8.4f} s  list pairs {pairs:7d}  {ns:6.2f} ns per pair and step")

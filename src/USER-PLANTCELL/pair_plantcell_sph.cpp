@@ -566,13 +566,16 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
 
       const double r = std::sqrt(rsq);
       double fpair = 0.0;    // central part: F_i += fpair * (x_i - x_j)
-      double fvisc = 0.0;    // viscous part: F_i += fvisc * (v_i - v_j)
-      double evdwl = 0.0;
+      double fvisc = 0.0;    // viscous part, along v_ij: F_i += fvisc * (v_i - v_j)
+      double dvx = 0.0, dvy = 0.0, dvz = 0.0, evdwl = 0.0;
+      bool acts = false;
       if ((terms & SPH) && rsq < w.cutoff_sq) {
         const double mj = rmass ? rmass[j] : mass[jtype];
         const double rhoj = rho[j];
         const double gradw = w.dwdr(r) / r;    // grad_i W = gradw * (x_i - x_j)
-        const double dvx = vxi - v[j][0], dvy = vyi - v[j][1], dvz = vzi - v[j][2];
+        dvx = vxi - v[j][0];
+        dvy = vyi - v[j][1];
+        dvz = vzi - v[j][2];
         const double dvdotr = dvx * dx + dvy * dy + dvz * dz;
         const double mm = inv_t * mi * mj * gradw;
         double pterm = pri + p_over_rho2[j];
@@ -585,42 +588,30 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
         const double ddrho = inv_t * dvdotr * gradw;
         drhoi += mj * ddrho;
         if (newton_pair || j < nlocal) drho[j] += mi * ddrho;
-        // viscous force along v_ij: tallied as a pair force vector below
-        if (LAWS && (terms & LAW) && !special) {
-          const ContactLaw &law = same ? law_same[itype * ntp1 + jtype] : law_other[itype * ntp1 + jtype];
-          if (r < law.cutoff) {
-            fpair += law.fpair(r);
-            if (EVFLAG && eflag_either) evdwl = law.energy(r);
-          }
-        }
-        const double fx = fpair * dx + fvisc * dvx;
-        const double fy = fpair * dy + fvisc * dvy;
-        const double fz = fpair * dz + fvisc * dvz;
-        fxi += fx;
-        fyi += fy;
-        fzi += fz;
-        if (newton_pair || j < nlocal) {
-          f[j][0] -= fx;
-          f[j][1] -= fy;
-          f[j][2] -= fz;
-        }
-        if (EVFLAG) ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, dx, dy, dz);
-      } else if (LAWS && (terms & LAW) && !special) {
-        const ContactLaw &law = same ? law_same[itype * ntp1 + jtype] : law_other[itype * ntp1 + jtype];
-        if (r >= law.cutoff) continue;
-        fpair = law.fpair(r);
-        fxi += fpair * dx;
-        fyi += fpair * dy;
-        fzi += fpair * dz;
-        if (newton_pair || j < nlocal) {
-          f[j][0] -= fpair * dx;
-          f[j][1] -= fpair * dy;
-          f[j][2] -= fpair * dz;
-        }
-        if (EVFLAG)
-          ev_tally(i, j, nlocal, newton_pair, eflag_either ? law.energy(r) : 0.0, 0.0, fpair, dx,
-                   dy, dz);
+        acts = true;
       }
+      if (LAWS && (terms & LAW) && !special) {
+        const ContactLaw &law =
+            same ? law_same[itype * ntp1 + jtype] : law_other[itype * ntp1 + jtype];
+        if (r < law.cutoff) {
+          fpair += law.fpair(r);
+          if (EVFLAG && eflag_either) evdwl = law.energy(r);
+          acts = true;
+        }
+      }
+      if (!acts) continue;
+      const double fx = fpair * dx + fvisc * dvx;
+      const double fy = fpair * dy + fvisc * dvy;
+      const double fz = fpair * dz + fvisc * dvz;
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+      }
+      if (EVFLAG) ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, dx, dy, dz);
     }
     f[i][0] += fxi;
     f[i][1] += fyi;
