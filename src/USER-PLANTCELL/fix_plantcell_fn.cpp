@@ -114,6 +114,9 @@ void FixPlantCellFN::init()
   if (atom->map_style == Atom::MAP_NONE)
     error->all(FLERR, "Fix plantcell/fn needs an atom map: use atom_modify map array");
   if (!force->pair) error->all(FLERR, "Fix plantcell/fn needs a pair style");
+  if (!force->pair_match("plantcell/sph", 0) && comm->me == 0)
+    error->warning(FLERR, "Fix plantcell/fn: no pair style plantcell/sph uses the fixed "
+                          "neighbourhoods; pair style {} keeps its own list", force->pair_style);
   support = force->pair->cutforce;
   radius = radius_factor * support;
   active_cutoff = std::min(radius, support + neighbor->skin);

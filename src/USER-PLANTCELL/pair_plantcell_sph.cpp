@@ -30,6 +30,7 @@
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "plantcell_compat.h"
@@ -339,7 +340,13 @@ void PairPlantCellSPH::init_style()
     error->all(FLERR, "Pair style plantcell/sph requires a unit style with ftm2v = 1 (lj, si, cgs, "
                       "micro, nano) as fix sph does; this run has units {}", update->unit_style);
   inv_thickness = domain->dimension == 2 ? 1.0 / thickness : 1.0;
-  PlantCellCompat::request_list(neighbor, this, instance_me, PlantCellCompat::ListKind::HALF);
+  // fixed neighbourhoods (fix plantcell/fn) replace LAMMPS's list: then no list is requested
+  external_list = nullptr;
+  for (int ifix = 0; ifix < modify->nfix; ifix++)
+    if (auto provider = dynamic_cast<PlantCell::NeighborProvider *>(modify->fix[ifix]))
+      external_list = provider->neighbor_list();
+  if (!external_list)
+    PlantCellCompat::request_list(neighbor, this, instance_me, PlantCellCompat::ListKind::HALF);
 
   const int n = atom->ntypes;
   eos.assign(n + 1, EOS());

@@ -45,10 +45,6 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   const double *pressure() const override { return atom_pressure; }
   double reference_density(int type) const override { return types[type].rho0; }
 
-  // FN-SPH (fix plantcell/fn): evaluate on this half list (same newton convention as the pair's
-  // own list) instead of LAMMPS's; nullptr returns to LAMMPS's list
-  void use_neighbor_list(class NeighList *external) { external_list = external; }
-
   enum Role { NO_ROLE = 0, FLUID = 1, WALL = 2 };
   // terms of a type pair, separately for the same cell and for different cells
   enum Term : unsigned char { SPH = 1, LAW = 2 };
@@ -91,7 +87,7 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   int nmax;
   double *atom_pressure, *p_over_rho2;
 
-  class NeighList *external_list;
+  class NeighList *external_list;    // fix plantcell/fn's half list, or nullptr: LAMMPS's
 
   int ntypes_p1;    // atom->ntypes + 1 at allocation: row length of the per-type-pair arrays
   int pair_index(int i, int j) const { return i * ntypes_p1 + j; }

@@ -1,0 +1,35 @@
+// The turgid single cell of examples/singlecell (96 wall + 656 fluid particles, units micro) as a
+// test deck; `neighbor_setup` chooses the neighbour mode.
+#ifndef PLANTCELL_SINGLECELL_DECK_H
+#define PLANTCELL_SINGLECELL_DECK_H
+
+#include <string>
+
+namespace PlantCellTest {
+
+inline std::string singlecell_deck(const std::string &neighbor_setup)
+{
+  return std::string(R"(units micro
+dimension 2
+atom_style hybrid angle sph
+boundary p p p
+region box block -120 120 -120 120 -0.5 0.5 units box
+create_box 2 box bond/types 1 angle/types 1
+plantcell/create single fluid_type 1 wall_type 2 density 1.00984 thickness 100.0
+pair_style plantcell/sph h 6.563 thickness 100.0
+pair_coeff * * file )") +
+      PLANTCELL_SOURCE_DIR + R"(/potentials/apple.plantcell protoplasm wall
+bond_style plantcell/wall
+bond_coeff 1 modulus 1.85e5 6.0 100.0 rest geometry prestretch 1.01377
+angle_style plantcell/bend
+angle_coeff 1 modulus 1.85e5 6.0 100.0 rest geometry
+special_bonds lj/coul 0.0 0.0 0.0
+timestep 0.002
+fix integrate all sph
+fix plane all enforce2d
+)" + neighbor_setup + "\n";
+}
+
+}    // namespace PlantCellTest
+
+#endif
