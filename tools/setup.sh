@@ -7,7 +7,6 @@ repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$repo/tools/build.sh" "$@"
 build="${PLANTCELL_BUILD_DIR:-$repo/build}"
 example="$repo/examples/unitcell/in.unitcell"
-[ -f "$example" ] || example="$repo/examples/rhosum/in.rhosum"
 cd "$(dirname "$example")"
 echo "setup: running $(basename "$example") in $(pwd)"
 "$build/lammps/lmp" -in "$(basename "$example")" -log none
