@@ -75,3 +75,36 @@ TEST_F(FNPair, ThousandStepTrajectoryEqualsTheVerletList)
   for (const auto &kv : start[0]) moved = std::max(moved, std::fabs(reference[0].at(kv.first) - kv.second));
   EXPECT_GT(moved, 1e-3);
 }
+
+TEST_F(FNPair, AutomaticRebuildsFollowLargeMotionExactly)
+{
+  // the cell drifts by 8 um and is sheared: more than the (3h - 2h - skin)/2 = 2.8 um after which
+  // a pair could be missed, so the automatic policy must rebuild, and stay equal to the Verlet list
+  const std::string motion = "velocity all set 2.0 0.0 0.0 units box\n"
+                             "variable shear atom 0.5*y/80.0\nvelocity all set v_shear NULL NULL sum yes units box";
+  auto run_mode = [&](const std::string &mode) {
+    lmp.reset(make_lammps(MPI_COMM_WORLD));
+    command(singlecell_deck(mode) + motion + "\nrun 2000 post no");
+    return std::vector<std::map<long, double>>{peratom_by_tag("x", 0), peratom_by_tag("x", 1)};
+  };
+  const auto reference = run_mode(verlet);
+  const auto fixed = run_mode(fn);
+  auto *fix = dynamic_cast<LAMMPS_NS::FixPlantCellFN *>(
+      lmp->modify->fix[lmp->modify->find_fix("fn")]);
+  EXPECT_GE(fix->compute_vector(0), 3.0);    // the first build and at least two rebuilds
+  EXPECT_EQ(fix->compute_vector(2), 0.0);    // nothing missed
+  for (int d = 0; d < 2; d++)
+    for (const auto &kv : reference[d])
+      EXPECT_NEAR(fixed[d].at(kv.first), kv.second, 1e-6 * 163.5) << "atom " << kv.first;
+  // the automatic criterion is conservative: the cell moved nearly rigidly, so the seed's
+  // never-rebuilt neighbourhoods still hold every pair (and FN-never equals the Verlet list)
+  lmp.reset(make_lammps(MPI_COMM_WORLD));
+  command(singlecell_deck(verlet + "\nfix fn all plantcell/fn rebuild never") + motion +
+          "\nrun 2000 post no");
+  fix = dynamic_cast<LAMMPS_NS::FixPlantCellFN *>(lmp->modify->fix[lmp->modify->find_fix("fn")]);
+  EXPECT_EQ(fix->compute_vector(0), 1.0);
+  EXPECT_EQ(fix->compute_vector(2), 0.0);
+  for (int d = 0; d < 2; d++)
+    for (const auto &kv : reference[d])
+      EXPECT_NEAR(peratom_by_tag("x", d).at(kv.first), kv.second, 1e-6 * 163.5);
+}
