@@ -104,7 +104,8 @@ TEST_F(FNPair, AutomaticRebuildsFollowLargeMotionExactly)
   fix = dynamic_cast<LAMMPS_NS::FixPlantCellFN *>(lmp->modify->fix[lmp->modify->find_fix("fn")]);
   EXPECT_EQ(fix->compute_vector(0), 1.0);
   EXPECT_EQ(fix->compute_vector(2), 0.0);
-  for (int d = 0; d < 2; d++)
-    for (const auto &kv : reference[d])
-      EXPECT_NEAR(peratom_by_tag("x", d).at(kv.first), kv.second, 1e-6 * 163.5);
+  for (int d = 0; d < 2; d++) {
+    const auto never = peratom_by_tag("x", d);
+    for (const auto &kv : reference[d]) EXPECT_NEAR(never.at(kv.first), kv.second, 1e-6 * 163.5);
+  }
 }
