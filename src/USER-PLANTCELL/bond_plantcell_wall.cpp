@@ -99,27 +99,11 @@ void BondPlantCellWall::coeff(int narg, char **arg)
   int ilo, ihi;
   utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
 
-  double k_one = 0.0, e_one = 0.0, t_one = 0.0, depth_one = 0.0;
-  int iarg;
-  if (strcmp(arg[1], "k_s") == 0) {
-    k_one = utils::numeric(FLERR, arg[2], false, lmp);
-    if (k_one <= 0.0) error->all(FLERR, "Bond plantcell/wall: k_s = {} must be > 0", arg[2]);
-    iarg = 3;
-  } else if (strcmp(arg[1], "modulus") == 0) {
-    if (narg < 5)
-      error->all(FLERR, "Bond plantcell/wall: 'modulus' needs E_w t T; expected {}", COEFF_SYNTAX);
-    e_one = utils::numeric(FLERR, arg[2], false, lmp);
-    t_one = utils::numeric(FLERR, arg[3], false, lmp);
-    depth_one = utils::numeric(FLERR, arg[4], false, lmp);
-    if (e_one <= 0.0) error->all(FLERR, "Bond plantcell/wall: E_w = {} must be > 0", arg[2]);
-    if (t_one <= 0.0)
-      error->all(FLERR, "Bond plantcell/wall: wall thickness t = {} must be > 0", arg[3]);
-    if (depth_one <= 0.0)
-      error->all(FLERR, "Bond plantcell/wall: out-of-plane thickness T = {} must be > 0", arg[4]);
-    iarg = 5;
-  } else
-    error->all(FLERR, "Bond plantcell/wall: unknown stiffness '{}' (k_s or modulus); expected {}",
-               arg[1], COEFF_SYNTAX);
+  const WallStiffness stiffness =
+      parse_wall_stiffness(lmp, "Bond plantcell/wall", "k_s", narg, arg, COEFF_SYNTAX);
+  const double k_one = stiffness.k, e_one = stiffness.modulus;
+  const double t_one = stiffness.wall_thickness, depth_one = stiffness.depth;
+  int iarg = stiffness.next;
 
   double rest_one = 0.0, lambda_one = 1.0, gamma_one = 0.0;
   bool lambda_set = false;

@@ -163,3 +163,31 @@ std::vector<AtomRecord> PlantCell::fetch_atoms(LAMMPS *lmp, const std::vector<ta
   }
   return out;
 }
+
+/* ---------------------------------------------------------------------- */
+
+WallStiffness PlantCell::parse_wall_stiffness(LAMMPS *lmp, const char *style, const char *k_name,
+                                              int narg, char **arg, const char *syntax)
+{
+  Error *error = lmp->error;
+  WallStiffness w;
+  if (strcmp(arg[1], k_name) == 0) {
+    w.k = utils::numeric(FLERR, arg[2], false, lmp);
+    if (w.k <= 0.0) error->all(FLERR, "{}: {} = {} must be > 0", style, k_name, arg[2]);
+    w.next = 3;
+  } else if (strcmp(arg[1], "modulus") == 0) {
+    if (narg < 5) error->all(FLERR, "{}: 'modulus' needs E_w t T; expected {}", style, syntax);
+    w.modulus = utils::numeric(FLERR, arg[2], false, lmp);
+    w.wall_thickness = utils::numeric(FLERR, arg[3], false, lmp);
+    w.depth = utils::numeric(FLERR, arg[4], false, lmp);
+    if (w.modulus <= 0.0) error->all(FLERR, "{}: E_w = {} must be > 0", style, arg[2]);
+    if (w.wall_thickness <= 0.0)
+      error->all(FLERR, "{}: wall thickness t = {} must be > 0", style, arg[3]);
+    if (w.depth <= 0.0)
+      error->all(FLERR, "{}: out-of-plane thickness T = {} must be > 0", style, arg[4]);
+    w.next = 5;
+  } else
+    error->all(FLERR, "{}: unknown stiffness '{}' ({} or modulus); expected {}", style, arg[1],
+               k_name, syntax);
+  return w;
+}

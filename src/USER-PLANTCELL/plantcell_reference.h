@@ -78,6 +78,16 @@ std::vector<AtomRecord> fetch_atoms(LAMMPS_NS::LAMMPS *lmp,
 // mass of local atom i (per-atom rmass if the atom style has it, else per-type mass)
 double atom_mass(LAMMPS_NS::LAMMPS *lmp, int i);
 
+// The stiffness part of a wall style's coeff line, "<k_name> k" or "modulus E_w t T" at arg[1..]:
+// either k > 0 (modulus 0) or the modulus, wall thickness t and out-of-plane thickness T, all > 0.
+// `style` ("Bond plantcell/wall") starts every error message; `next` is the first unread index.
+struct WallStiffness {
+  double k = 0.0, modulus = 0.0, wall_thickness = 0.0, depth = 0.0;
+  int next = 0;
+};
+WallStiffness parse_wall_stiffness(LAMMPS_NS::LAMMPS *lmp, const char *style, const char *k_name,
+                                   int narg, char **arg, const char *syntax);
+
 }    // namespace PlantCell
 
 #endif
