@@ -15,20 +15,27 @@ using ::testing::HasSubstr;
 
 namespace {
 
-constexpr double K_BULK = 1.9e4;     // kPa (19 MPa)
-constexpr double T_SLAB = 100.0;     // um
-constexpr double H = 3.0;            // um, smoothing length
-constexpr double MASS = 1000.0;      // pg
+constexpr double K_BULK = 1.9e4;    // kPa (19 MPa)
+constexpr double T_SLAB = 100.0;    // um
+constexpr double H = 3.0;           // um, smoothing length
+constexpr double MASS = 1000.0;     // pg
 
 // box, types and the pair style for hand-placed particles (atom_style hybrid bond sph)
 std::string small_box(int dimension, const std::string &pair_style_extra = "")
 {
-  return "units micro\ndimension " + std::to_string(dimension) +
-      "\nboundary f f " + (dimension == 2 ? "p" : "f") + "\natom_style hybrid bond sph\natom_modify map array\n"
-      "region box block -40 40 -40 40 " + (dimension == 2 ? "-1 1" : "-40 40") + " units box\n"
+  return "units micro\ndimension " + std::to_string(dimension) + "\nboundary f f " +
+      (dimension == 2 ? "p" : "f") +
+      "\natom_style hybrid bond sph\natom_modify map array\n"
+      "region box block -40 40 -40 40 " +
+      (dimension == 2 ? "-1 1" : "-40 40") +
+      " units box\n"
       "create_box 2 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 4\n"
-      "mass * " + std::to_string(MASS) + "\n"
-      "pair_style plantcell/sph h 3.0 " + pair_style_extra + "\n"
+      "mass * " +
+      std::to_string(MASS) +
+      "\n"
+      "pair_style plantcell/sph h 3.0 " +
+      pair_style_extra +
+      "\n"
       "pair_coeff 1 1 fluid 1.0 1.9e4 viscosity 1.0\n"
       "pair_coeff 2 2 wall 1.0 1.9e4 contact 2.0e3 2.0 4 2 adhesion 3.0e3 1.2 2.5 12 4\n"
       "pair_coeff 1 2 viscosity 1.0 boundary 2.0e3 2.6 4 2\n"
@@ -45,17 +52,9 @@ std::string atom(int type, int mol, double x, double y, double rho, double vx = 
                      type, x, y, z, mol, rho, vx, vy);
 }
 
-double cubic_dwdr(double r, double h, int dim) { return kernel_dwdr(KernelKind::CUBIC, r, h, dim); }
-
-ContactLaw law(double depth, double r0, double rc, int p1, int p2)
+double cubic_dwdr(double r, double h, int dim)
 {
-  ContactLaw l;
-  l.depth = depth;
-  l.r0 = r0;
-  l.cutoff = rc;
-  l.p1 = p1;
-  l.p2 = p2;
-  return l;
+  return kernel_dwdr(KernelKind::CUBIC, r, h, dim);
 }
 
 }    // namespace
@@ -94,7 +93,9 @@ TEST_F(PairSPH, TwoFluidParticlesPressureViscosityContinuity)
     EXPECT_NEAR(drho(1), ed, 1e-12 * std::fabs(ed));
     EXPECT_NEAR(drho(2), ed, 1e-12 * std::fabs(ed));
     // pe: elastic energy m e(rho), e = K/rho0 ln(rho/rho0) + K (1/rho - 1/rho0)
-    auto e = [](double rho) { return K_BULK * std::log(rho) + K_BULK * (1.0 / rho - 1.0); };
+    auto e = [](double rho) {
+      return K_BULK * std::log(rho) + K_BULK * (1.0 / rho - 1.0);
+    };
     EXPECT_NEAR(evaluate("pe"), MASS * (e(rho1) + e(rho2)), 1e-9 * MASS * e(rho1));
     EXPECT_GT(e(rho1), 0.0);
   }
@@ -109,7 +110,9 @@ TEST_F(PairSPH, ArtificialViscosityTaitAndBackgroundPressure)
   command(atom(1, 1, 0.0, 0.0, rho1, 0.4, 0.1) + atom(1, 1, 3.5, 0.0, rho2, -0.2, 0.0));
   command(atom(1, 1, 20.0, 0.0, rho1, -0.4, 0.0) + atom(1, 1, 23.5, 0.0, rho2, 0.2, 0.0));
   command("run 0 post no");
-  auto tait = [](double rho) { return K_BULK / 7.0 * (std::pow(rho, 7.0) - 1.0) + 50.0; };
+  auto tait = [](double rho) {
+    return K_BULK / 7.0 * (std::pow(rho, 7.0) - 1.0) + 50.0;
+  };
   const double r = 3.5, dx = -3.5;
   const double g = kernel_dwdr(KernelKind::WENDLAND, r, H, 2) / r;
   const double pterm = tait(rho1) / (rho1 * rho1) + tait(rho2) / (rho2 * rho2);
@@ -141,7 +144,7 @@ TEST_F(PairSPH, ContactLawsAndTheCellInteractionMatrix)
   command(atom(2, 1, 20.0, 0.0, 1.0) + atom(2, 1, 21.5, 0.0, 1.0));
   command("create_bonds single/bond 1 11 12");
   command("run 0 post no");
-  const double f12 = law(2.0e3, 2.6, 2.6, 4, 2).fpair(2.0) * (-2.0);
+  const double f12 = ContactLaw{2.0e3, 2.6, 2.6, 4, 2}.fpair(2.0) * (-2.0);
   EXPECT_LT(f12, 0.0);
   EXPECT_NEAR(fx(1), f12, 1e-12 * std::fabs(f12));
   EXPECT_NEAR(fx(2), -f12, 1e-12 * std::fabs(f12));
@@ -149,15 +152,16 @@ TEST_F(PairSPH, ContactLawsAndTheCellInteractionMatrix)
     EXPECT_EQ(fx(tag), 0.0) << "atom " << tag;
     EXPECT_EQ(drho(tag), 0.0) << "atom " << tag;
   }
-  const double f78 = law(3.0e3, 1.2, 2.5, 12, 4).fpair(1.8) * (-1.8);
+  const double f78 = ContactLaw{3.0e3, 1.2, 2.5, 12, 4}.fpair(1.8) * (-1.8);
   EXPECT_GT(f78, 0.0);    // atom 7 pulled towards atom 8
   EXPECT_NEAR(fx(7), f78, 1e-12 * f78);
-  const double f910 = law(2.0e3, 2.0, 2.0, 4, 2).fpair(1.5) * (-1.5);
+  const double f910 = ContactLaw{2.0e3, 2.0, 2.0, 4, 2}.fpair(1.5) * (-1.5);
   EXPECT_LT(f910, 0.0);
   EXPECT_NEAR(fx(9), f910, 1e-12 * std::fabs(f910));
   // energy: the three laws (fluid at rho0 stores no elastic energy)
-  const double pe = law(2.0e3, 2.6, 2.6, 4, 2).energy(2.0) + law(3.0e3, 1.2, 2.5, 12, 4).energy(1.8) +
-      law(2.0e3, 2.0, 2.0, 4, 2).energy(1.5) +
+  const double pe = ContactLaw{2.0e3, 2.6, 2.6, 4, 2}.energy(2.0) +
+      ContactLaw{3.0e3, 1.2, 2.5, 12, 4}.energy(1.8) +
+      ContactLaw{2.0e3, 2.0, 2.0, 4, 2}.energy(1.5) +
       MASS * (K_BULK * std::log(1.01) + K_BULK * (1.0 / 1.01 - 1.0)) * 2;
   EXPECT_NEAR(evaluate("pe"), pe, 1e-10 * std::fabs(pe));
 
@@ -224,7 +228,8 @@ TEST_F(PairSPH, NewtonThirdLawZeroNetForceAndNewtonOff)
   const auto d_off = peratom_by_tag("drho");
   for (const auto &kv : fxs) {
     EXPECT_NEAR(fx_off.at(kv.first), kv.second, 1e-11 * fmax);
-    EXPECT_NEAR(d_off.at(kv.first), d_on.at(kv.first), 1e-11 * std::fabs(d_on.at(kv.first)) + 1e-14);
+    EXPECT_NEAR(d_off.at(kv.first), d_on.at(kv.first),
+                1e-11 * std::fabs(d_on.at(kv.first)) + 1e-14);
   }
 }
 
@@ -242,7 +247,8 @@ TEST_F(PairSPH, MomentumAndEnergyConservedWithoutDamping)
     lmp.reset(make_lammps(MPI_COMM_WORLD));
     command(test_cells_deck("pair_sph_cells.data", cells, "", 0.0, 0.0));
     command(fmt::format("timestep {}\nvariable px equal mass(all)*vcm(all,x)\n"
-                        "variable py equal mass(all)*vcm(all,y)\nrun 0 post no", dt));
+                        "variable py equal mass(all)*vcm(all,y)\nrun 0 post no",
+                        dt));
     const double px0 = evaluate("v_px"), py0 = evaluate("v_py"), e0 = evaluate("etotal");
     const double ke0 = evaluate("ke");
     command(fmt::format("run {} post no", (int) std::lround(duration / dt)));
@@ -252,8 +258,8 @@ TEST_F(PairSPH, MomentumAndEnergyConservedWithoutDamping)
     drift[k] = evaluate("etotal") - e0;
     ke_change = evaluate("ke") - ke0;
   }
-  EXPECT_GT(ke_change, 5.0 * std::fabs(drift[1]));      // energy really moved between ke and pe
-  EXPECT_NEAR(drift[0] / drift[1], 2.0, 0.3);             // first order in dt
+  EXPECT_GT(ke_change, 5.0 * std::fabs(drift[1]));    // energy really moved between ke and pe
+  EXPECT_NEAR(drift[0] / drift[1], 2.0, 0.3);         // first order in dt
 
   // with viscosity the energy decays, momentum still holds
   lmp.reset(make_lammps(MPI_COMM_WORLD));
@@ -274,8 +280,9 @@ TEST_F(PairSPH, RestartContinuesTheRun)
   const auto x = peratom_by_tag("x", 0), y = peratom_by_tag("x", 1), rho = peratom_by_tag("rho");
   // the pair style and its coefficients come from the restart file
   lmp.reset(make_lammps(MPI_COMM_WORLD));
-  command("read_restart pair_sph.restart\nneighbor 1.0 bin\nneigh_modify every 1 delay 0 check yes\n"
-          "fix integrate all sph\nfix plane all enforce2d\nrun 100 post no");
+  command(
+      "read_restart pair_sph.restart\nneighbor 1.0 bin\nneigh_modify every 1 delay 0 check yes\n"
+      "fix integrate all sph\nfix plane all enforce2d\nrun 100 post no");
   const auto x2 = peratom_by_tag("x", 0), y2 = peratom_by_tag("x", 1), rho2 = peratom_by_tag("rho");
   ASSERT_EQ(x2.size(), x.size());
   for (const auto &kv : x) {
@@ -300,9 +307,10 @@ TEST_F(PairSPH, HybridOverlayWithLammpsSPHAndPerAtomMass)
                "pair_style hybrid/overlay plantcell/sph h 3.0 sph/taitwater/morris\n#");
   for (const std::string term : {"pair_coeff 1 1 ", "pair_coeff 2 2 ", "pair_coeff 1 2 "})
     deck.replace(deck.find(term), term.size(), term + "plantcell/sph ");
-  command(deck + "pair_coeff 3 3 sph/taitwater/morris 1.0 137.8 1.0 6.0\n"
-                 "pair_coeff 1 3 none\npair_coeff 2 3 none\n" + atoms +
-          atom(3, 1, -20.0, 0.0, 1.01) + atom(3, 1, -18.0, 0.5, 1.0) + "run 0 post no");
+  command(deck +
+          "pair_coeff 3 3 sph/taitwater/morris 1.0 137.8 1.0 6.0\n"
+          "pair_coeff 1 3 none\npair_coeff 2 3 none\n" +
+          atoms + atom(3, 1, -20.0, 0.0, 1.01) + atom(3, 1, -18.0, 0.5, 1.0) + "run 0 post no");
   const auto fx_hybrid = peratom_by_tag("f", 0);
   for (int tag = 1; tag <= 5; tag++)
     EXPECT_NEAR(fx_hybrid.at(tag), fx_alone.at(tag), 1e-12 * std::fabs(fx_alone.at(1)));
@@ -315,10 +323,12 @@ TEST_F(PairSPH, HybridOverlayWithLammpsSPHAndPerAtomMass)
   command(small_box(2) + "fix m all property/atom rmass\n" + atoms +
           fmt::format("set group all mass {}\nrun 0 post no", MASS));
   const auto fx_rmass = peratom_by_tag("f", 0);
-  for (int tag = 1; tag <= 5; tag++) EXPECT_NEAR(fx_rmass.at(tag), fx_alone.at(tag), 1e-12 * std::fabs(fx_alone.at(1)));
+  for (int tag = 1; tag <= 5; tag++)
+    EXPECT_NEAR(fx_rmass.at(tag), fx_alone.at(tag), 1e-12 * std::fabs(fx_alone.at(1)));
   command(fmt::format("set atom 4 mass {}\nrun 0 post no", 2 * MASS));
   // atom 5 is at rho0 (P = 0): F_5 = -(1/T) m4 m5 P4/rho4^2 gradW, linear in m4
-  EXPECT_NEAR(peratom_by_tag("f", 0).at(5), 2.0 * fx_alone.at(5), 1e-12 * std::fabs(fx_alone.at(5)));
+  EXPECT_NEAR(peratom_by_tag("f", 0).at(5), 2.0 * fx_alone.at(5),
+              1e-12 * std::fabs(fx_alone.at(5)));
 }
 
 TEST_F(PairSPH, ParameterFileGivesTheSameForcesAsPairCoeff)
@@ -349,7 +359,8 @@ TEST_F(PairSPH, ParameterFileGivesTheSameForcesAsPairCoeff)
   deck = test_cells_deck("pair_sph_cells.data", cells);
   deck.replace(deck.find("pair_coeff 1 1"), to - from, "");
   command(deck.substr(0, deck.find("bond_style")));
-  EXPECT_THAT(error_of("pair_coeff * * file " + file + " protoplasm"), HasSubstr("one material name"));
+  EXPECT_THAT(error_of("pair_coeff * * file " + file + " protoplasm"),
+              HasSubstr("one material name"));
   EXPECT_THAT(error_of("pair_coeff * * file " + file + " protoplasm cellulose"),
               HasSubstr("material 'cellulose' (type 2) is not in"));
   lmp.reset(make_lammps(MPI_COMM_WORLD));
@@ -386,21 +397,28 @@ TEST_F(PairSPH, BadInputIsRefused)
           "region box block 0 10 0 10 -1 1\ncreate_box 2 box\nmass * 1.0");
   EXPECT_THAT(error_of("pair_style plantcell/sph"), HasSubstr("give the smoothing length (h H)"));
   EXPECT_THAT(error_of("pair_style plantcell/sph h -1"), HasSubstr("h = -1 must be > 0"));
-  EXPECT_THAT(error_of("pair_style plantcell/sph h 1 kernel gauss"), HasSubstr("unknown kernel 'gauss'"));
+  EXPECT_THAT(error_of("pair_style plantcell/sph h 1 kernel gauss"),
+              HasSubstr("unknown kernel 'gauss'"));
   EXPECT_THAT(error_of("pair_style plantcell/sph h 1 eos ideal"), HasSubstr("unknown eos 'ideal'"));
-  EXPECT_THAT(error_of("pair_style plantcell/sph h 1 thickness 0"), HasSubstr("thickness = 0 must be > 0"));
-  EXPECT_THAT(error_of("pair_style plantcell/sph h 1 dt_check maybe"), HasSubstr("dt_check 'maybe'"));
-  EXPECT_THAT(error_of("pair_style plantcell/sph h 1 colour red"), HasSubstr("unknown keyword 'colour'"));
+  EXPECT_THAT(error_of("pair_style plantcell/sph h 1 thickness 0"),
+              HasSubstr("thickness = 0 must be > 0"));
+  EXPECT_THAT(error_of("pair_style plantcell/sph h 1 dt_check maybe"),
+              HasSubstr("dt_check 'maybe'"));
+  EXPECT_THAT(error_of("pair_style plantcell/sph h 1 colour red"),
+              HasSubstr("unknown keyword 'colour'"));
   command("pair_style plantcell/sph cutoff 2.0");    // h = 1
-  EXPECT_THAT(error_of("pair_coeff 1 2 fluid 1.0 1.0"), HasSubstr("'fluid' sets a type: use it with I = J"));
+  EXPECT_THAT(error_of("pair_coeff 1 2 fluid 1.0 1.0"),
+              HasSubstr("'fluid' sets a type: use it with I = J"));
   EXPECT_THAT(error_of("pair_coeff 1 1 fluid 1.0"), HasSubstr("'fluid' needs more values"));
   EXPECT_THAT(error_of("pair_coeff 1 1 fluid 1.0 -5"), HasSubstr("rho0 > 0 and K > 0"));
   EXPECT_THAT(error_of("pair_coeff 1 1 viscosity -1"), HasSubstr("viscosity = -1 must be >= 0"));
   EXPECT_THAT(error_of("pair_coeff 2 2 contact 1.0 1.0 2 4"), HasSubstr("p1 > p2 >= 1"));
-  EXPECT_THAT(error_of("pair_coeff 2 2 adhesion 1.0 1.0 0.5 4 2"), HasSubstr("cutoff rc = 0.5 must be >= r0 = 1"));
+  EXPECT_THAT(error_of("pair_coeff 2 2 adhesion 1.0 1.0 0.5 4 2"),
+              HasSubstr("cutoff rc = 0.5 must be >= r0 = 1"));
   EXPECT_THAT(error_of("pair_coeff 1 1 stickiness 1"), HasSubstr("unknown keyword 'stickiness'"));
-  command("pair_coeff 1 1 fluid 1.0 1.0e4\npair_coeff 2 2 viscosity 1.0\ncreate_atoms 1 single 5 5 0\n"
-          "timestep 0.001");
+  command(
+      "pair_coeff 1 1 fluid 1.0 1.0e4\npair_coeff 2 2 viscosity 1.0\ncreate_atoms 1 single 5 5 0\n"
+      "timestep 0.001");
   EXPECT_THAT(error_of("run 0 post no"), HasSubstr("atom type 2 has no role"));
   command("pair_coeff 2 2 fluid 1.0 1.0e4\npair_coeff 1 1 boundary 1.0 1.0 4 2");
   EXPECT_THAT(error_of("run 0 post no"), HasSubstr("'boundary' acts between fluid and wall types"));

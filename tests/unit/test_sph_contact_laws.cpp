@@ -9,31 +9,17 @@
 
 using namespace PlantCell;
 
-namespace {
-
-ContactLaw make_law(double depth, double r0, double rc, int p1, int p2)
-{
-  ContactLaw l;
-  l.depth = depth;
-  l.r0 = r0;
-  l.cutoff = rc;
-  l.p1 = p1;
-  l.p2 = p2;
-  return l;
-}
-
-}    // namespace
-
 TEST(ContactLaw, IntegerPower)
 {
-  for (int n = 0; n <= 13; n++) EXPECT_NEAR(int_pow(1.37, n), std::pow(1.37, n), 1e-12 * std::pow(1.37, n));
+  for (int n = 0; n <= 13; n++)
+    EXPECT_NEAR(int_pow(1.37, n), std::pow(1.37, n), 1e-12 * std::pow(1.37, n));
 }
 
 TEST(ContactLaw, ForceIsMinusEnergyDerivative)
 {
   for (auto exps : {std::make_pair(4, 2), std::make_pair(12, 4), std::make_pair(12, 6)})
     for (double rc : {5.0, 7.5}) {
-      const ContactLaw l = make_law(3.0e5, 5.0, rc, exps.first, exps.second);
+      const ContactLaw l{3.0e5, 5.0, rc, exps.first, exps.second};
       for (double r = 3.2; r < rc; r += 0.173) {
         const double eps = 1e-6 * r;
         const double fd = -(l.energy(r + eps) - l.energy(r - eps)) / (2 * eps);
@@ -44,27 +30,29 @@ TEST(ContactLaw, ForceIsMinusEnergyDerivative)
 
 TEST(ContactLaw, RepulsiveBelowR0AttractiveAboveAndContinuous)
 {
-  const ContactLaw boundary = make_law(1.0e5, 5.0, 5.0, 4, 2);
+  const ContactLaw boundary{1.0e5, 5.0, 5.0, 4, 2};
   EXPECT_NEAR(boundary.fpair(5.0), 0.0, 1e-12);
   EXPECT_NEAR(boundary.energy(5.0), 0.0, 1e-9);
   EXPECT_GT(boundary.fpair(4.0), 0.0);
   EXPECT_GT(boundary.energy(4.0), 0.0);
   // hand value: F(r) r = D [(r0/r)^4 - (r0/r)^2] at r = 4, with F = fpair r
-  EXPECT_NEAR(boundary.fpair(4.0) * 4.0 * 4.0, 1.0e5 * (std::pow(1.25, 4) - std::pow(1.25, 2)), 1e-6);
+  EXPECT_NEAR(boundary.fpair(4.0) * 4.0 * 4.0, 1.0e5 * (std::pow(1.25, 4) - std::pow(1.25, 2)),
+              1e-6);
 
-  const ContactLaw adhesion = make_law(2.0e5, 5.0, 7.0, 12, 4);
-  EXPECT_LT(adhesion.fpair(6.0), 0.0);              // attraction between r0 and rc
-  EXPECT_NEAR(adhesion.energy(7.0), 0.0, 1e-9);     // shifted to zero at the cutoff
-  EXPECT_LT(adhesion.energy(5.0), 0.0);             // a well at the equilibrium distance
+  const ContactLaw adhesion{2.0e5, 5.0, 7.0, 12, 4};
+  EXPECT_LT(adhesion.fpair(6.0), 0.0);             // attraction between r0 and rc
+  EXPECT_NEAR(adhesion.energy(7.0), 0.0, 1e-9);    // shifted to zero at the cutoff
+  EXPECT_LT(adhesion.energy(5.0), 0.0);            // a well at the equilibrium distance
   EXPECT_LT(adhesion.energy(5.0), adhesion.energy(4.9));
   EXPECT_LT(adhesion.energy(5.0), adhesion.energy(5.1));
 }
 
 TEST(ContactLaw, StiffnessAtEquilibrium)
 {
-  const ContactLaw l = make_law(2.0e5, 5.0, 7.0, 12, 4);
+  const ContactLaw l{2.0e5, 5.0, 7.0, 12, 4};
   const double eps = 1e-5;
-  const double k_fd = -(l.fpair(5.0 + eps) * (5.0 + eps) - l.fpair(5.0 - eps) * (5.0 - eps)) / (2 * eps);
+  const double k_fd =
+      -(l.fpair(5.0 + eps) * (5.0 + eps) - l.fpair(5.0 - eps) * (5.0 - eps)) / (2 * eps);
   EXPECT_NEAR(l.stiffness(), k_fd, 1e-5 * k_fd);
   EXPECT_DOUBLE_EQ(l.stiffness(), 2.0e5 * 8 / 25.0);
 }
