@@ -20,6 +20,7 @@
 #include "neighbor.h"
 #include "pair.h"
 #include "plantcell_compat.h"
+#include "plantcell_rhosum.h"
 #include "update.h"
 
 #include <cstring>
@@ -118,26 +119,17 @@ template <class K> void ComputePlantCellRhosumAtom::sum_density(const BoundKerne
   const int *mask = atom->mask;
   const double *rmass = atom->rmass;
   const double *mass = atom->mass;
-  const double w0 = w.w(0.0);
   const double inv_thickness = domain->dimension == 2 ? 1.0 / thickness : 1.0;
+  auto mass_of = [&](int k) { return rmass ? rmass[k] : mass[type[k]]; };
+  auto every_neighbour = [](int) { return true; };
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    if (!(mask[i] & groupbit)) {
-      rhosum[i] = 0.0;
-      continue;
-    }
-    double sum = (rmass ? rmass[i] : mass[type[i]]) * w0;
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0];
-      const double dy = x[i][1] - x[j][1];
-      const double dz = x[i][2] - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq < w.cutoff_sq) sum += (rmass ? rmass[j] : mass[type[j]]) * w.w(sqrt(rsq));
-    }
-    rhosum[i] = sum * inv_thickness;
+    rhosum[i] = (mask[i] & groupbit)
+        ? inv_thickness *
+            summation_density(w, i, list->firstneigh[i], list->numneigh[i], NEIGHMASK, x,
+                              mass_of, every_neighbour)
+        : 0.0;
   }
 }
 

@@ -12,6 +12,7 @@
 #ifndef LMP_PLANTCELL_DRYING_H
 #define LMP_PLANTCELL_DRYING_H
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -83,6 +84,19 @@ class StageConvergence {
     previous_metric = metric;
     have_metric = true;
     return settled && kinetic_energy <= ke_tol * ke_peak;
+  }
+  double peak() const { return ke_peak; }
+  // the state between checks, so that a restart continues a stage identically
+  struct State {
+    double ke_peak, previous_metric;
+    bool have_metric;
+  };
+  State state() const { return {ke_peak, previous_metric, have_metric}; }
+  void restore(const State &s)
+  {
+    ke_peak = s.ke_peak;
+    previous_metric = s.previous_metric;
+    have_metric = s.have_metric;
   }
 
  private:

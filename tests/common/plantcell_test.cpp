@@ -93,6 +93,8 @@ std::map<long, double> gather_by_tag(LAMMPS *lmp, const std::string &name, int c
     for (int i = 0; i < nlocal; i++) local[i] = a[i][column];
   } else if (name == "rho") {
     for (int i = 0; i < nlocal; i++) local[i] = atom->rho[i];
+  } else if (name == "rmass") {
+    for (int i = 0; i < nlocal; i++) local[i] = atom->rmass[i];
   } else if (name == "drho") {
     for (int i = 0; i < nlocal; i++) local[i] = atom->drho[i];
   } else if (name == "mol") {

@@ -57,3 +57,18 @@ TEST(DryingLaws, StageConvergenceNeedsBothCriteria)
   c.start();                                // a new stage forgets the old peak
   EXPECT_FALSE(c.update(1e-7, 90.0002));
 }
+
+TEST(DryingLaws, StageConvergenceStateRestoresIdentically)
+{
+  // a restart mid-stage: the restored tracker must answer the next checks like the original
+  StageConvergence a(1e-3, 1e-4), b(1e-3, 1e-4);
+  a.start();
+  a.update(2.0, 50.0);
+  a.update(0.5, 49.0);
+  b.start();
+  b.restore(a.state());
+  EXPECT_DOUBLE_EQ(b.peak(), 2.0);
+  for (auto [ke, m] : {std::pair{1e-2, 48.999}, {1e-3, 48.9989}, {1e-4, 48.99885}})
+    EXPECT_EQ(a.update(ke, m), b.update(ke, m));
+  EXPECT_TRUE(b.update(1e-4, 48.99885));
+}

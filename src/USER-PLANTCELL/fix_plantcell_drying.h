@@ -1,0 +1,105 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(plantcell/drying,FixPlantCellDrying);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_PLANTCELL_DRYING_H
+#define LMP_FIX_PLANTCELL_DRYING_H
+
+#include "fix.h"
+#include "plantcell_drying.h"
+#include "plantcell_kernel.h"
+
+#include <string>
+#include <vector>
+
+namespace PlantCell {
+class FluidModel;
+class WallModel;
+}    // namespace PlantCell
+
+namespace LAMMPS_NS {
+
+class FixPlantCellDrying : public Fix {
+ public:
+  // columns of a stage row (file, global array; the global vector is the last finished row)
+  enum Column {
+    STAGE, MOISTURE, AREA_RATIO, DIAMETER_RATIO, PERIMETER_RATIO, ROUNDNESS_RATIO, ELONGATION,
+    COMPACTNESS, TURGOR, DENSITY, CONSISTENCY, LEAKS, MIN_DISTANCE, NEIGH_MAX, MASS_RATIO,
+    THICKNESS, STEPS, CONVERGED, WALL_TIME, NCOLUMNS
+  };
+
+  FixPlantCellDrying(class LAMMPS *, int, char **);
+  ~FixPlantCellDrying() override;
+  int setmask() override;
+  void init() override;
+  void init_list(int, class NeighList *) override;
+  void setup(int) override;
+  void end_of_step() override;
+  void post_run() override;
+  double compute_vector(int) override;
+  double compute_array(int, int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+
+ private:
+  // settings
+  std::vector<double> schedule;
+  std::string cell_id;
+  double solids;                        // solids fraction s of the fresh protoplasm (wet basis)
+  PlantCell::ThicknessLaw thickness_law;
+  double contraction, stiffening;       // wall laws (plantcell_drying.h)
+  PlantCell::KernelKind kernel;         // of the summation density (the pair style's kernel)
+  double ke_tol, area_tol;
+  bigint max_steps;                     // step cap per stage
+  int ramp;                             // increments of x per stage, one per check
+  FILE *fp;
+
+  // state (restart)
+  int stage;                  // index of the stage being relaxed; = schedule size when done
+  double x_applied;           // moisture whose laws the atoms and styles carry
+  int ramp_step;              // increments of the stage applied so far
+  bigint stage_start;         // time step at which the stage began
+  bool have_reference;        // reference (fresh) metrics measured
+  double ref_area, ref_diameter, ref_perimeter, ref_roundness;
+  double fresh_mass;          // fresh total mass of the group
+  double fresh_thickness, thickness;    // slab thickness T0 and now
+  PlantCell::StageConvergence convergence;
+  std::vector<double> rows;   // finished stages, NCOLUMNS each
+
+  // run
+  class Compute *cell;
+  PlantCell::FluidModel *fluid;
+  std::vector<PlantCell::WallModel *> walls;
+  class NeighList *list;
+  bool stopped_run;
+  double stage_wall_start;
+  std::vector<double> before;    // summation densities before a mass change, per local atom
+  int comm_stage;                // what pack_forward_comm sends
+
+  void apply_stage(double x);
+  void ramp_on();
+  double stage_x_from() const;
+  void set_thickness(double t);
+  void apply_wall_laws();
+  void summation_densities(std::vector<double> &out);
+  double group_mass();
+  double kinetic_energy();
+  double min_pair_distance();
+  void finish_stage(bool converged);
+  void write_header();
+  void write_row(const double *row);
+  std::vector<double> metrics();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,34 @@
+// The turgid single cell (singlecell_deck.h) under fix viscous with a compute plantcell/cell and
+// the fluid group, ready for a fix plantcell/drying `fix_line`.
+#ifndef PLANTCELL_DRYING_DECK_H
+#define PLANTCELL_DRYING_DECK_H
+
+#include "singlecell_deck.h"
+
+#include <string>
+
+namespace PlantCellTest {
+
+inline std::string drying_setup()
+{
+  return "neighbor 1.0 bin\nneigh_modify every 1 delay 0 check yes\n"
+         "fix damp all viscous 30000.0\n"
+         "compute cell all plantcell/cell fluid_type 1 wall_type 2\n";
+}
+
+inline std::string drying_deck(const std::string &fix_line)
+{
+  return singlecell_deck(drying_setup()) + "group fluid type 1\n" + fix_line + "\n";
+}
+
+// a schedule whose stages all end at the step cap (tolerances that cannot be met), so that runs
+// on other processor counts or from a restart stop at the same steps
+inline std::string capped_fix(const std::string &extra = "")
+{
+  return "fix dry fluid plantcell/drying cell cell schedule 1.0 0.8 0.5 0.2 every 50 ramp 2 "
+         "max_steps 400 ke_tol 1e-300 area_tol 1e-300 " + extra;
+}
+
+}    // namespace PlantCellTest
+
+#endif

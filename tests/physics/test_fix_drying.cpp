@@ -1,0 +1,210 @@
+// fix plantcell/drying on the turgid single cell: mass bookkeeping and density rescaling, wall
+// laws, the run ending with the schedule, convergence before the cap, restart continuation, and
+// bad input.
+#include "drying_deck.h"
+#include "plantcell_drying.h"
+#include "plantcell_model.h"
+#include "plantcell_test.h"
+
+#include "bond.h"
+#include "force.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstdio>
+
+using namespace PlantCellTest;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+namespace {
+constexpr int NCOL = 19;    // FixPlantCellDrying::NCOLUMNS
+enum { STAGE, X, AREA, DIAM, PERIM, ROUND, ELONG, COMPACT, TURGOR, DENSITY, CONSIST, LEAKS,
+       DMIN, NEIGH, MASS, THICK, STEPS, CONVERGED, WALLTIME };
+}    // namespace
+
+class FixDrying : public LammpsTest {
+ protected:
+  std::vector<std::vector<double>> rows(int nstages)
+  {
+    std::vector<std::vector<double>> r(nstages, std::vector<double>(NCOL));
+    for (int s = 0; s < nstages; s++)
+      for (int c = 0; c < NCOL; c++)
+        r[s][c] = evaluate("f_dry[" + std::to_string(s + 1) + "][" + std::to_string(c + 1) + "]");
+    return r;
+  }
+  // total mass of the fluid (type 1) atoms
+  double fluid_mass()
+  {
+    const LAMMPS_NS::Atom *atom = lmp->atom;
+    double local = 0.0, total = 0.0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->type[i] == 1) local += atom->rmass_flag ? atom->rmass[i] : atom->mass[1];
+    MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, lmp->world);
+    return total;
+  }
+};
+
+TEST_F(FixDrying, MassFollowsTheLawExactlyAndTheRunEndsWithTheSchedule)
+{
+  command(drying_deck("fix dry fluid plantcell/drying cell cell schedule 1.0 0.8 0.4 0.05 "
+                      "solids 0.2 contraction 0.3 every 50 ramp 2 max_steps 300"));
+  const double m0 = fluid_mass();
+  command("run 100000");
+  const auto r = rows(4);
+  double steps = 0.0;
+  for (int s = 0; s < 4; s++) {
+    const double law = PlantCell::mass_ratio(r[s][X], 0.2);
+    EXPECT_NEAR(r[s][MASS], law, 1e-14) << "stage " << s + 1;
+    EXPECT_EQ(r[s][LEAKS], 0.0);
+    steps += r[s][STEPS];
+  }
+  EXPECT_DOUBLE_EQ(r[3][X], 0.05);
+  // the fix ended the run after the last stage, long before 100000 steps
+  EXPECT_EQ((double) lmp->update->ntimestep, steps);
+  EXPECT_LE(steps, 4 * 300);
+  EXPECT_NEAR(fluid_mass() / m0, PlantCell::mass_ratio(0.05, 0.2), 1e-14);
+  // the wall carries the contraction law of the last stage
+  auto wall = dynamic_cast<PlantCell::WallModel *>(lmp->force->bond);
+  ASSERT_NE(wall, nullptr);
+  EXPECT_NEAR(wall->rest_length_factor(), PlantCell::rest_length_factor(0.05, 0.3), 1e-15);
+  // the cell shrank and its reference stage is itself
+  EXPECT_DOUBLE_EQ(r[0][AREA], 1.0);
+  EXPECT_LT(r[3][AREA], 0.9);
+  // a further run does nothing
+  command("run 100");
+  EXPECT_NEAR(fluid_mass() / m0, PlantCell::mass_ratio(0.05, 0.2), 1e-14);
+}
+
+TEST_F(FixDrying, PerAtomMassesAndDensityFollowTheSummationRatio)
+{
+  // per-atom masses; one stage x = 0.5 entered at setup in one increment
+  std::string deck = drying_deck("");
+  deck.replace(deck.find("plantcell/create"), 0, "fix rm all property/atom rmass ghost yes\n");
+  command(deck);
+  command("run 0 post no");
+  const auto m0 = peratom_by_tag("rmass");
+  const auto rho0 = peratom_by_tag("rho");
+  const auto type = peratom_by_tag("type");
+  const auto x = peratom_by_tag("x");
+  const auto y = peratom_by_tag("x", 1);
+  command("fix dry fluid plantcell/drying cell cell schedule 0.5 ramp 1 solids 0.14 "
+          "contraction 0.0\nrun 0 post no");
+  const auto m1 = peratom_by_tag("rmass");
+  const auto rho1 = peratom_by_tag("rho");
+  const double r = PlantCell::mass_ratio(0.5, 0.14);
+  int interior = 0, walls = 0;
+  for (const auto &kv : m0) {
+    const long id = kv.first;
+    if (type.at(id) == 1) {
+      EXPECT_NEAR(m1.at(id), r * kv.second, 1e-14 * kv.second);
+      // far from the wall every neighbour lost the same fraction: rho scales with the mass
+      if (std::hypot(x.at(id), y.at(id)) < 0.6 * 81.75) {
+        EXPECT_NEAR(rho1.at(id) / rho0.at(id), r, 1e-12) << "atom " << id;
+        interior++;
+      } else {
+        EXPECT_GT(rho1.at(id) / rho0.at(id), r - 1e-12);
+      }
+    } else {
+      EXPECT_DOUBLE_EQ(m1.at(id), kv.second);    // walls are not in the group
+      // their density falls with their fluid neighbours, less than theirs (own mass kept)
+      EXPECT_GT(rho1.at(id) / rho0.at(id), r);
+      EXPECT_LT(rho1.at(id) / rho0.at(id), 1.0);
+      walls++;
+    }
+  }
+  EXPECT_GT(interior, 100);
+  EXPECT_EQ(walls, 96);
+}
+
+TEST_F(FixDrying, ConvergesBeforeTheCapWithLooseTolerances)
+{
+  command(drying_deck("fix dry fluid plantcell/drying cell cell schedule 1.0 0.9 every 50 "
+                      "ramp 1 ke_tol 0.5 area_tol 1e-2 max_steps 5000"));
+  command("run 100000");
+  const auto r = rows(2);
+  for (int s = 0; s < 2; s++) {
+    EXPECT_EQ(r[s][CONVERGED], 1.0) << "stage " << s + 1;
+    EXPECT_LT(r[s][STEPS], 5000);
+  }
+}
+
+TEST_F(FixDrying, IsotropicThicknessFollowsTheArea)
+{
+  command(drying_deck("fix dry fluid plantcell/drying cell cell schedule 1.0 0.6 every 50 "
+                      "ramp 2 max_steps 400 thickness isotropic"));
+  command("run 100000");
+  const auto r = rows(2);
+  EXPECT_DOUBLE_EQ(r[0][THICK], 100.0);
+  EXPECT_LT(r[1][THICK], 100.0);
+  // T/T0 = (A/A0)^(1/2) with the area of the last check of the stage
+  EXPECT_NEAR(r[1][THICK] / 100.0, std::sqrt(r[1][AREA]), 2e-3);
+}
+
+TEST_F(FixDrying, RestartContinuesTheScheduleIdentically)
+{
+  // the reference run also breaks at step 1000 (a setup re-builds the neighbour lists and
+  // re-sorts the atoms, as read_restart does): the clumping fluid of the later stages amplifies
+  // the round-off of another summation order beyond 1e-6
+  command(drying_deck(capped_fix()));
+  command("run 1000\nrun 100000");
+  const auto straight = rows(4);
+
+  // the same schedule, interrupted in stage 3 (after 1000 steps) and continued from a restart
+  const std::string file = "fix_drying_test.restart";
+  auto first = std::unique_ptr<LAMMPS_NS::LAMMPS>(make_lammps(MPI_COMM_WORLD));
+  run_commands(first.get(), drying_deck(capped_fix()) + "run 1000\nwrite_restart " + file);
+  first.reset();
+  lmp.reset(make_lammps(MPI_COMM_WORLD));
+  command("read_restart " + file + "\nfix integrate all sph\nfix plane all enforce2d\n" +
+          drying_setup() + "group fluid type 1\n" + capped_fix() + "\nrun 100000");
+  const auto resumed = rows(4);
+  for (int s = 0; s < 4; s++)
+    for (int c = 0; c < WALLTIME; c++)
+      EXPECT_NEAR(resumed[s][c], straight[s][c], 1e-6 * std::max(1.0, std::fabs(straight[s][c])))
+          << "stage " << s + 1 << " column " << c + 1;
+  if (rank() == 0) std::remove(file.c_str());
+}
+
+TEST_F(FixDrying, RestartRefusesAnotherSchedule)
+{
+  const std::string file = "fix_drying_test2.restart";
+  command(drying_deck(capped_fix()) + "run 100\nwrite_restart " + file);
+  lmp.reset(make_lammps(MPI_COMM_WORLD));
+  const std::string msg = error_of(
+      "read_restart " + file + "\nfix integrate all sph\n" + drying_setup() +
+      "group fluid type 1\nfix dry fluid plantcell/drying cell cell schedule 1.0 0.5\n");
+  EXPECT_THAT(msg, HasSubstr("continues the schedule x = 1 0.8 0.5 0.2, not x = 1 0.5"));
+  if (rank() == 0) std::remove(file.c_str());
+}
+
+TEST_F(FixDrying, BadInput)
+{
+  command(singlecell_deck(drying_setup()) + "group fluid type 1\ngroup half id 1:400\n");
+  auto fix = [](const std::string &args) {
+    return "fix dry fluid plantcell/drying " + args + "\n";
+  };
+  EXPECT_THAT(error_of(fix("")), HasSubstr("expected 'fix ID group plantcell/drying cell"));
+  EXPECT_THAT(error_of(fix("cell cell schedule 1.0 0.8 0.9")),
+              HasSubstr("schedule entry 3 (x = 0.9) must lie in (0, 1]"));
+  EXPECT_THAT(error_of(fix("cell cell schedule 1.2 0.8")), HasSubstr("schedule entry 1 (x = 1.2)"));
+  EXPECT_THAT(error_of(fix("cell cell schedule 1.0 0.0")), HasSubstr("schedule entry 2 (x = 0)"));
+  EXPECT_THAT(error_of(fix("cell cell schedule every 10")),
+              HasSubstr("schedule needs at least one moisture"));
+  EXPECT_THAT(error_of(fix("cell cell solids 1.0")), HasSubstr("solids fraction 1 must be in [0, 1)"));
+  EXPECT_THAT(error_of(fix("cell cell thickness cubic")),
+              HasSubstr("thickness law 'cubic' must be plane or isotropic"));
+  EXPECT_THAT(error_of(fix("cell cell contraction 1.5")), HasSubstr("wall contraction 1.5"));
+  EXPECT_THAT(error_of(fix("cell cell stiffening -1")), HasSubstr("wall stiffening -1 must be >= 0"));
+  EXPECT_THAT(error_of(fix("cell cell every 0")), HasSubstr("every 0 must be > 0"));
+  EXPECT_THAT(error_of(fix("cell cell ke_tol 2")), HasSubstr("ke_tol 2 must be in (0, 1)"));
+  EXPECT_THAT(error_of(fix("cell cell every 100 ramp 10 max_steps 1000")),
+              HasSubstr("max_steps 1000 leaves no relaxation after the ramp of 10 increments"));
+  EXPECT_THAT(error_of(fix("cell cell kernel gauss")), HasSubstr("unknown kernel 'gauss'"));
+  EXPECT_THAT(error_of(fix("cell cell colour red")), HasSubstr("unknown keyword 'colour'"));
+  EXPECT_THAT(error_of(fix("cell nope") + "run 0"), HasSubstr("compute nope does not exist"));
+  EXPECT_THAT(error_of("compute ke all ke\n" + fix("cell ke") + "run 0"),
+              HasSubstr("compute ke is style ke, not plantcell/cell"));
+  EXPECT_THAT(error_of("fix dry half plantcell/drying cell cell\nrun 0"),
+              AllOf(HasSubstr("atom type 1 has"), HasSubstr("atoms outside group half")));
+}
