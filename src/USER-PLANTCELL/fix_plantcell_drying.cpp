@@ -12,6 +12,11 @@
    area of a compute plantcell/cell changed less than area_tol between checks, or at a step cap
    (warning); a row of stage metrics goes to the file, the screen and the global array. After the
    last stage the fix ends the run (as fix halt does).
+   With `ambient P` every wall ring of the scene carries the pressure P on its outside (a force
+   P T |x_{k+1} - x_{k-1}|/2 on wall particle k along the inward polygon normal): the counterpart of
+   the pair style's background pressure, which keeps the fluid's absolute pressure positive (no
+   tensile clumping when the turgor falls to zero) while the wall carries only the gauge turgor.
+   The stage rows then report the gauge turgor (mean fluid pressure - P) and its consistency.
 ------------------------------------------------------------------------- */
 
 #include "fix_plantcell_drying.h"
@@ -39,6 +44,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -62,14 +68,14 @@ const char *const COLUMN_NAMES[FixPlantCellDrying::NCOLUMNS] = {
 /* ----------------------------------------------------------------------
    fix ID group plantcell/drying cell CELL_ID [schedule x1 x2 ...] [solids S]
        [thickness plane|isotropic] [contraction C] [stiffening K] [kernel NAME] [every N]
-       [ke_tol F] [area_tol F] [max_steps N] [ramp M] [file NAME]
+       [ke_tol F] [area_tol F] [max_steps N] [ramp M] [ambient P] [file NAME]
 ------------------------------------------------------------------------- */
 
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), schedule({1.0, 0.8, 0.6, 0.4, 0.2}), solids(0.14),
     thickness_law(ThicknessLaw::PLANE_STRAIN), contraction(0.15), stiffening(0.0),
     kernel(KernelKind::CUBIC), ke_tol(1e-3), area_tol(1e-4), max_steps(50000), ramp(10),
-    fp(nullptr), stage(0), x_applied(1.0), ramp_step(0), stage_start(-1), have_reference(false), ref_area(0.0),
+    ambient(0.0), fp(nullptr), stage(0), x_applied(1.0), ramp_step(0), stage_start(-1), have_reference(false), ref_area(0.0),
     ref_diameter(0.0), ref_perimeter(0.0), ref_roundness(0.0), fresh_mass(0.0),
     fresh_thickness(0.0), thickness(0.0), convergence(1e-3, 1e-4), cell(nullptr),
     fluid(nullptr), list(nullptr), stopped_run(false), stage_wall_start(0.0),
@@ -143,6 +149,10 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "ramp") {
       ramp = utils::inumeric(FLERR, value("ramp"), false, lmp);
       if (ramp <= 0) error->all(FLERR, "Fix plantcell/drying: ramp {} must be > 0", ramp);
+    } else if (key == "ambient") {
+      ambient = utils::numeric(FLERR, value("ambient"), false, lmp);
+      if (ambient < 0.0)
+        error->all(FLERR, "Fix plantcell/drying: ambient pressure {} must be >= 0", ambient);
     } else if (key == "file") {
       file = value("file");
     } else
@@ -187,7 +197,7 @@ FixPlantCellDrying::~FixPlantCellDrying()
 
 int FixPlantCellDrying::setmask()
 {
-  return END_OF_STEP;
+  return END_OF_STEP | (ambient > 0.0 ? POST_FORCE : 0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -238,6 +248,10 @@ void FixPlantCellDrying::init()
                    total[t] - in_group, total[t], group->names[igroup]);
     }
   }
+
+  if (ambient > 0.0 && !atom->molecular)
+    error->all(FLERR, "Fix plantcell/drying: ambient pressure {} needs the wall rings' bonds "
+               "(a molecular atom style)", ambient);
 
   bool damped = false;
   for (int ifix = 0; ifix < modify->nfix; ifix++)
@@ -293,6 +307,81 @@ void FixPlantCellDrying::setup(int)
     stage_start = update->ntimestep;
     convergence.start();
     ramp_on();
+  }
+  if (ambient > 0.0) {
+    find_ring_sense();
+    post_force(0);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   ring neighbours (local or ghost indices, closest images) of wall particle i: its two 1-2
+   partners, ordered by the ring order (consecutive IDs, the last joined to the first); false if
+   i is not a ring particle
+------------------------------------------------------------------------- */
+
+bool FixPlantCellDrying::ring_neighbours(int i, int &prev, int &next) const
+{
+  if (atom->nspecial[i][0] != 2) return false;
+  const tagint a = atom->special[i][0], b = atom->special[i][1];
+  tagint lo = MIN(a, b), hi = MAX(a, b);
+  const tagint tag = atom->tag[i];
+  // inside the ID range of its ring: (tag - 1, tag + 1); at the ends the closing bond reverses
+  if (!(lo == tag - 1 && hi == tag + 1)) std::swap(lo, hi);
+  prev = atom->map(lo);
+  next = atom->map(hi);
+  if (prev < 0 || next < 0)
+    error->one(FLERR, "Fix plantcell/drying: ring neighbour {} or {} of wall atom {} is not "
+               "available on this rank; increase the communication cutoff", lo, hi, tag);
+  prev = domain->closest_image(i, prev);
+  next = domain->closest_image(i, next);
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   sense of every ring from its signed shoelace area (unwrapped coordinates)
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::find_ring_sense()
+{
+  const tagint *mol = atom->molecule;
+  tagint maxmol_local = 0, maxmol = 0;
+  for (int i = 0; i < atom->nlocal; i++) maxmol_local = MAX(maxmol_local, mol[i]);
+  MPI_Allreduce(&maxmol_local, &maxmol, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  std::vector<double> local(maxmol + 1, 0.0);
+  ring_sense.assign(maxmol + 1, 0.0);
+  const double *const *x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) {
+    int prev, next;
+    if (!ring_neighbours(i, prev, next)) continue;
+    double xu[3];
+    domain->unmap(x[i], atom->image[i], xu);
+    const double dx = x[next][0] - x[i][0], dy = x[next][1] - x[i][1];
+    local[mol[i]] += xu[0] * dy - xu[1] * dx;
+  }
+  MPI_Allreduce(local.data(), ring_sense.data(), maxmol + 1, MPI_DOUBLE, MPI_SUM, world);
+  for (double &sense : ring_sense) sense = sense > 0.0 ? 1.0 : (sense < 0.0 ? -1.0 : 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   the ambient pressure on the outside of every wall ring: each wall particle carries the load of
+   half of its two edges, P T (x_next - x_prev)/2 turned to the inward normal
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::post_force(int)
+{
+  const double load = 0.5 * ambient * thickness;
+  const double *const *x = atom->x;
+  double **f = atom->f;
+  const tagint *mol = atom->molecule;
+  for (int i = 0; i < atom->nlocal; i++) {
+    int prev, next;
+    if (!ring_neighbours(i, prev, next)) continue;
+    const double sense = ring_sense[mol[i]];
+    const double dx = x[next][0] - x[prev][0], dy = x[next][1] - x[prev][1];
+    // counter-clockwise ring: (dy, -dx) points outwards
+    f[i][0] -= sense * load * dy;
+    f[i][1] += sense * load * dx;
   }
 }
 
@@ -370,9 +459,13 @@ void FixPlantCellDrying::finish_stage(bool converged)
   row[ROUNDNESS_RATIO] = m[C::ROUNDNESS] / ref_roundness;
   row[ELONGATION] = m[C::ELONGATION];
   row[COMPACTNESS] = m[C::COMPACTNESS];
-  row[TURGOR] = m[C::PRESSURE];
+  // the wall carries the gauge turgor: the fluid pressure less the ambient pressure outside
+  const double turgor = m[C::PRESSURE] - ambient;
+  const double force_theory = turgor * 0.5 * m[C::DIAMETER] * thickness;
+  row[TURGOR] = turgor;
   row[DENSITY] = m[C::DENSITY];
-  row[CONSISTENCY] = m[C::CONSISTENCY];
+  row[CONSISTENCY] = ambient == 0.0 ? m[C::CONSISTENCY]
+      : (force_theory != 0.0 ? (m[C::BOND_FORCE] - force_theory) / force_theory : 0.0);
   row[LEAKS] = m[C::LEAKS_TOTAL];
   row[MIN_DISTANCE] = spacing > 0.0 ? dmin / spacing : 0.0;
   row[NEIGH_MAX] = m[C::NEIGH_MAX];

@@ -40,6 +40,7 @@ class FixPlantCellDrying : public Fix {
   void init() override;
   void init_list(int, class NeighList *) override;
   void setup(int) override;
+  void post_force(int) override;
   void end_of_step() override;
   void post_run() override;
   double compute_vector(int) override;
@@ -60,6 +61,7 @@ class FixPlantCellDrying : public Fix {
   double ke_tol, area_tol;
   bigint max_steps;                     // step cap per stage
   int ramp;                             // increments of x per stage, one per check
+  double ambient;                       // pressure outside the wall rings (= pair background)
   FILE *fp;
 
   // state (restart)
@@ -83,7 +85,10 @@ class FixPlantCellDrying : public Fix {
   double stage_wall_start;
   std::vector<double> before;    // summation densities before a mass change, per local atom
   int comm_stage;                // what pack_forward_comm sends
+  std::vector<double> ring_sense;    // per molecule ID: +1 counter-clockwise ring, -1 clockwise
 
+  bool ring_neighbours(int i, int &prev, int &next) const;
+  void find_ring_sense();
   void apply_stage(double x);
   void ramp_on();
   double stage_x_from() const;

@@ -10,6 +10,7 @@
 #include "force.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -117,6 +118,54 @@ TEST_F(FixDrying, PerAtomMassesAndDensityFollowTheSummationRatio)
   EXPECT_EQ(walls, 96);
 }
 
+TEST_F(FixDrying, AmbientPressureLoadsTheWallRingInwards)
+{
+  // forces with and without `ambient P`: the difference is the ambient load alone
+  command(drying_deck("fix dry fluid plantcell/drying cell cell schedule 1.0 ramp 1"));
+  command("run 0 post no");
+  const auto fx0 = peratom_by_tag("f"), fy0 = peratom_by_tag("f", 1);
+  const double P = 50.0, T = 100.0;    // kPa, um
+  command("unfix dry\nfix dry fluid plantcell/drying cell cell schedule 1.0 ramp 1 ambient 50\n"
+          "run 0 post no");
+  const auto fx1 = peratom_by_tag("f"), fy1 = peratom_by_tag("f", 1);
+  const auto x = peratom_by_tag("x"), y = peratom_by_tag("x", 1), type = peratom_by_tag("type");
+  // shoelace area of the wall ring (wall IDs in ring order)
+  std::vector<long> ring;
+  for (const auto &kv : type)
+    if (kv.second == 2) ring.push_back(kv.first);
+  double area = 0.0;
+  for (size_t k = 0; k < ring.size(); k++) {
+    const long a = ring[k], b = ring[(k + 1) % ring.size()];
+    area += 0.5 * (x.at(a) * y.at(b) - x.at(b) * y.at(a));
+  }
+  area = std::fabs(area);
+  double sum_x = 0.0, sum_y = 0.0, virial = 0.0, scale = 0.0;
+  int nwall = 0;
+  for (const auto &kv : fx0) {
+    const long id = kv.first;
+    const double dfx = fx1.at(id) - kv.second, dfy = fy1.at(id) - fy0.at(id);
+    if (type.at(id) == 1) {
+      EXPECT_EQ(dfx, 0.0);
+      EXPECT_EQ(dfy, 0.0);
+      continue;
+    }
+    nwall++;
+    sum_x += dfx;
+    sum_y += dfy;
+    virial += dfx * x.at(id) + dfy * y.at(id);
+    scale = std::max(scale, std::hypot(dfx, dfy));
+    // inwards, along the radius of the round cell (centred at the origin)
+    const double r = std::hypot(x.at(id), y.at(id));
+    EXPECT_LT((dfx * x.at(id) + dfy * y.at(id)) / (r * std::hypot(dfx, dfy)), -0.999);
+  }
+  EXPECT_EQ(nwall, 96);
+  // a closed ring under a uniform pressure: no net force, and the virial of a pressure load on
+  // a polygon of area A is sum f.x = -2 P A T exactly
+  EXPECT_NEAR(sum_x, 0.0, 1e-10 * scale);
+  EXPECT_NEAR(sum_y, 0.0, 1e-10 * scale);
+  EXPECT_NEAR(virial / (-2.0 * P * area * T), 1.0, 1e-12);
+}
+
 TEST_F(FixDrying, ConvergesBeforeTheCapWithLooseTolerances)
 {
   command(drying_deck("fix dry fluid plantcell/drying cell cell schedule 1.0 0.9 every 50 "
@@ -201,6 +250,8 @@ TEST_F(FixDrying, BadInput)
   EXPECT_THAT(error_of(fix("cell cell every 100 ramp 10 max_steps 1000")),
               HasSubstr("max_steps 1000 leaves no relaxation after the ramp of 10 increments"));
   EXPECT_THAT(error_of(fix("cell cell kernel gauss")), HasSubstr("unknown kernel 'gauss'"));
+  EXPECT_THAT(error_of(fix("cell cell ambient -5")),
+              HasSubstr("ambient pressure -5 must be >= 0"));
   EXPECT_THAT(error_of(fix("cell cell colour red")), HasSubstr("unknown keyword 'colour'"));
   EXPECT_THAT(error_of(fix("cell nope") + "run 0"), HasSubstr("compute nope does not exist"));
   EXPECT_THAT(error_of("compute ke all ke\n" + fix("cell ke") + "run 0"),
