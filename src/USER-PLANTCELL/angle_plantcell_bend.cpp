@@ -176,8 +176,10 @@ void AnglePlantCellBend::ensure_reference()
     const double s2x = p[2][0] - p[1][0], s2y = p[2][1] - p[1][1];
     const double l1 = sqrt(s1x * s1x + s1y * s1y), l2 = sqrt(s2x * s2x + s2y * s2y);
     if (l1 <= 0.0 || l2 <= 0.0)
-      error->one(FLERR, "Angle plantcell/bend: angle {}-{}-{} has coinciding atoms", keys[3 * n],
-                 keys[3 * n + 1], keys[3 * n + 2]);
+      PlantCellCompat::error_one(
+          lmp, FLERR,
+          fmt::format("Angle plantcell/bend: angle {}-{}-{} has coinciding atoms", keys[3 * n],
+                      keys[3 * n + 1], keys[3 * n + 2]));
     double *ref = store->insert(i, &keys[3 * n]);
     ref[0] = bend_geometry(s1x, s1y, s2x, s2y).theta;
     ref[1] = 0.5 * (l1 + l2);
@@ -206,8 +208,10 @@ void AnglePlantCellBend::reference(int type, int owner, const tagint *keys, doub
   }
   const double *ref = store->find(owner, keys);
   if (!ref)
-    error->one(FLERR, "Angle plantcell/bend: angle {}-{}-{} has no stored initial shape", keys[0],
-               keys[1], keys[2]);
+    PlantCellCompat::error_one(
+        lmp, FLERR,
+        fmt::format("Angle plantcell/bend: angle {}-{}-{} has no stored initial shape", keys[0],
+                    keys[1], keys[2]));
   theta_ref = theta0[type] >= 0.0 ? theta0[type] : ref[0];
   k_ref = k_direct[type] + modulus_moment[type] / ref[1];
 }

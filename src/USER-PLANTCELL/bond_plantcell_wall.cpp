@@ -202,8 +202,10 @@ void BondPlantCellWall::ensure_reference()
     PlantCellCompat::minimum_image(domain, dx, dy, dz);
     const double length = sqrt(dx * dx + dy * dy + dz * dz);
     if (length <= 0.0)
-      error->one(FLERR, "Bond plantcell/wall: atoms {} and {} coincide; no initial length",
-                 atom->tag[i], partners[n]);
+      PlantCellCompat::error_one(
+          lmp, FLERR,
+          fmt::format("Bond plantcell/wall: atoms {} and {} coincide; no initial length",
+                      atom->tag[i], partners[n]));
     store->insert(i, &partners[n])[0] = length;
   }
 
@@ -231,8 +233,10 @@ void BondPlantCellWall::reference(int type, int owner, tagint partner, double &l
   else {
     const double *initial = store->find(owner, &partner);
     if (!initial)
-      error->one(FLERR, "Bond plantcell/wall: bond {}-{} has no stored initial length",
-                 atom->tag[owner], partner);
+      PlantCellCompat::error_one(
+          lmp, FLERR,
+          fmt::format("Bond plantcell/wall: bond {}-{} has no stored initial length",
+                      atom->tag[owner], partner));
     l_ref = initial[0] / prestretch[type];
   }
   k_ref = k_direct[type] + modulus_area[type] / l_ref;

@@ -19,6 +19,7 @@
 #include "error.h"
 #include "force.h"
 #include "irregular.h"
+#include "plantcell_compat.h"
 #include "special.h"
 
 #include <cmath>
@@ -66,11 +67,15 @@ PlantCellCreate::CellTemplate PlantCellCreate::make_template(CellShape shape, in
     rings = fluid_rings_for_count(t.wall, nfluid, inset0, inset_per_spacing, t.fluid_spacing);
   t.fluid_inset = inset0 + inset_per_spacing * t.fluid_spacing;
   if (rings.total() < 1)
-    error->all(FLERR, "plantcell/create: no fluid particle fits in a cell of diameter {} with "
-                      "fluid spacing {} and wall margin {}", diameter, t.fluid_spacing, t.fluid_inset);
+    error->all(FLERR,
+               "plantcell/create: no fluid particle fits in a cell of diameter {} with "
+               "fluid spacing {} and wall margin {}",
+               diameter, t.fluid_spacing, t.fluid_inset);
   if (nfluid > 0 && spacing <= 0.0 && rings.total() != nfluid)
-    error->all(FLERR, "plantcell/create: cannot place {} fluid particles in a cell of diameter {} "
-                      "(got {})", nfluid, diameter, rings.total());
+    error->all(FLERR,
+               "plantcell/create: cannot place {} fluid particles in a cell of diameter {} "
+               "(got {})",
+               nfluid, diameter, rings.total());
   t.wall_xy = wall_ring(t.wall);
   t.fluid_xy = fluid_positions(shape, rings);
   return t;
@@ -87,12 +92,14 @@ void PlantCellCreate::command(int narg, char **arg)
                domain->dimension);
   if (domain->triclinic) error->all(FLERR, "plantcell/create needs an orthogonal box");
   if (atom->molecular != Atom::MOLECULAR || !atom->molecule_flag || !atom->avec->bonds_allow)
-    error->all(FLERR, "plantcell/create needs molecule IDs and bonds: use atom_style "
-                      "hybrid angle sph (or hybrid bond sph)");
+    error->all(FLERR,
+               "plantcell/create needs molecule IDs and bonds: use atom_style "
+               "hybrid angle sph (or hybrid bond sph)");
   if (!atom->tag_enable) error->all(FLERR, "plantcell/create needs atom IDs");
   if (narg < 1)
-    error->all(FLERR, "Illegal plantcell/create command: expected 'plantcell/create single|cluster|"
-                      "unitcell|tissue Nx Ny [keyword value ...]'");
+    error->all(FLERR,
+               "Illegal plantcell/create command: expected 'plantcell/create single|cluster|"
+               "unitcell|tissue Nx Ny [keyword value ...]'");
 
   MPI_Barrier(world);
   const double time_start = MPI_Wtime();
@@ -101,16 +108,20 @@ void PlantCellCreate::command(int narg, char **arg)
 
   enum { SINGLE, CLUSTER, UNITCELL, TISSUE } scene;
   int nx = 1, ny = 1, iarg = 1;
-  if (strcmp(arg[0], "single") == 0) scene = SINGLE;
-  else if (strcmp(arg[0], "cluster") == 0) scene = CLUSTER;
-  else if (strcmp(arg[0], "unitcell") == 0) scene = UNITCELL;
+  if (strcmp(arg[0], "single") == 0)
+    scene = SINGLE;
+  else if (strcmp(arg[0], "cluster") == 0)
+    scene = CLUSTER;
+  else if (strcmp(arg[0], "unitcell") == 0)
+    scene = UNITCELL;
   else if (strcmp(arg[0], "tissue") == 0) {
     scene = TISSUE;
     if (narg < 3) error->all(FLERR, "plantcell/create tissue: expected 'tissue Nx Ny'");
     nx = utils::inumeric(FLERR, arg[1], false, lmp);
     ny = utils::inumeric(FLERR, arg[2], false, lmp);
     if (nx < 1 || ny < 1)
-      error->all(FLERR, "plantcell/create tissue: Nx = {} and Ny = {} must be >= 1", arg[1], arg[2]);
+      error->all(FLERR, "plantcell/create tissue: Nx = {} and Ny = {} must be >= 1", arg[1],
+                 arg[2]);
     iarg = 3;
   } else
     error->all(FLERR, "plantcell/create: unknown scene '{}' (single, cluster, unitcell or tissue)",
@@ -127,8 +138,7 @@ void PlantCellCreate::command(int narg, char **arg)
                       0.5 * (domain->boxlo[1] + domain->boxhi[1])};
 
   auto need = [&](int n) {
-    if (iarg + n > narg)
-      error->all(FLERR, "plantcell/create: missing value after '{}'", arg[iarg]);
+    if (iarg + n > narg) error->all(FLERR, "plantcell/create: missing value after '{}'", arg[iarg]);
   };
   auto positive = [&](const char *name, double v, const char *text) {
     if (v <= 0.0) error->all(FLERR, "plantcell/create: {} = {} must be > 0", name, text);
@@ -144,13 +154,18 @@ void PlantCellCreate::command(int narg, char **arg)
     const std::string key = arg[iarg];
     if (key == "shape") {
       need(2);
-      if (strcmp(arg[iarg + 1], "circle") == 0) shape = CellShape::CIRCLE;
-      else if (strcmp(arg[iarg + 1], "hexagon") == 0) shape = CellShape::HEXAGON;
-      else error->all(FLERR, "plantcell/create: unknown shape '{}' (circle or hexagon)", arg[iarg + 1]);
+      if (strcmp(arg[iarg + 1], "circle") == 0)
+        shape = CellShape::CIRCLE;
+      else if (strcmp(arg[iarg + 1], "hexagon") == 0)
+        shape = CellShape::HEXAGON;
+      else
+        error->all(FLERR, "plantcell/create: unknown shape '{}' (circle or hexagon)",
+                   arg[iarg + 1]);
       iarg += 2;
     } else if (key == "diameter") {
       need(2);
-      diameter = positive("diameter", utils::numeric(FLERR, arg[iarg + 1], false, lmp), arg[iarg + 1]);
+      diameter =
+          positive("diameter", utils::numeric(FLERR, arg[iarg + 1], false, lmp), arg[iarg + 1]);
       iarg += 2;
     } else if (key == "wall") {
       need(2);
@@ -164,7 +179,8 @@ void PlantCellCreate::command(int narg, char **arg)
       iarg += 2;
     } else if (key == "spacing") {
       need(2);
-      spacing = positive("spacing", utils::numeric(FLERR, arg[iarg + 1], false, lmp), arg[iarg + 1]);
+      spacing =
+          positive("spacing", utils::numeric(FLERR, arg[iarg + 1], false, lmp), arg[iarg + 1]);
       iarg += 2;
     } else if (key == "margin") {
       need(2);
@@ -187,17 +203,25 @@ void PlantCellCreate::command(int narg, char **arg)
       iarg += 3;
     } else if (key == "cells") {
       need(2);
-      if (scene != TISSUE) error->all(FLERR, "plantcell/create: keyword 'cells' is for tissues only");
-      if (strcmp(arg[iarg + 1], "single") == 0) unit_cells = false;
-      else if (strcmp(arg[iarg + 1], "unit") == 0) unit_cells = true;
-      else error->all(FLERR, "plantcell/create: cells = '{}' must be single or unit", arg[iarg + 1]);
+      if (scene != TISSUE)
+        error->all(FLERR, "plantcell/create: keyword 'cells' is for tissues only");
+      if (strcmp(arg[iarg + 1], "single") == 0)
+        unit_cells = false;
+      else if (strcmp(arg[iarg + 1], "unit") == 0)
+        unit_cells = true;
+      else
+        error->all(FLERR, "plantcell/create: cells = '{}' must be single or unit", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "periodic") {
       need(2);
-      if (scene != TISSUE) error->all(FLERR, "plantcell/create: keyword 'periodic' is for tissues only");
-      if (strcmp(arg[iarg + 1], "yes") == 0) periodic = true;
-      else if (strcmp(arg[iarg + 1], "no") == 0) periodic = false;
-      else error->all(FLERR, "plantcell/create: periodic = '{}' must be yes or no", arg[iarg + 1]);
+      if (scene != TISSUE)
+        error->all(FLERR, "plantcell/create: keyword 'periodic' is for tissues only");
+      if (strcmp(arg[iarg + 1], "yes") == 0)
+        periodic = true;
+      else if (strcmp(arg[iarg + 1], "no") == 0)
+        periodic = false;
+      else
+        error->all(FLERR, "plantcell/create: periodic = '{}' must be yes or no", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "fluid_type") {
       need(2);
@@ -217,13 +241,17 @@ void PlantCellCreate::command(int narg, char **arg)
       iarg += 2;
     } else if (key == "angles") {
       need(2);
-      if (strcmp(arg[iarg + 1], "yes") == 0) want_angles = true;
-      else if (strcmp(arg[iarg + 1], "no") == 0) want_angles = false;
-      else error->all(FLERR, "plantcell/create: angles = '{}' must be yes or no", arg[iarg + 1]);
+      if (strcmp(arg[iarg + 1], "yes") == 0)
+        want_angles = true;
+      else if (strcmp(arg[iarg + 1], "no") == 0)
+        want_angles = false;
+      else
+        error->all(FLERR, "plantcell/create: angles = '{}' must be yes or no", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "density") {
       need(2);
-      density = positive("density", utils::numeric(FLERR, arg[iarg + 1], false, lmp), arg[iarg + 1]);
+      density =
+          positive("density", utils::numeric(FLERR, arg[iarg + 1], false, lmp), arg[iarg + 1]);
       iarg += 2;
     } else if (key == "wall_density") {
       need(2);
@@ -232,7 +260,8 @@ void PlantCellCreate::command(int narg, char **arg)
       iarg += 2;
     } else if (key == "thickness") {
       need(2);
-      thickness = positive("thickness", utils::numeric(FLERR, arg[iarg + 1], false, lmp), arg[iarg + 1]);
+      thickness =
+          positive("thickness", utils::numeric(FLERR, arg[iarg + 1], false, lmp), arg[iarg + 1]);
       iarg += 2;
     } else if (key == "jitter") {
       need(3);
@@ -254,23 +283,29 @@ void PlantCellCreate::command(int narg, char **arg)
   if (atom->nbondtypes < 1)
     error->all(FLERR, "plantcell/create: no bond types: add 'bond/types 1' to create_box");
   if (want_angles && atom->nangletypes < 1)
-    error->all(FLERR, "plantcell/create: no angle types: add 'angle/types 1' to create_box "
-                      "(or 'angles no')");
+    error->all(FLERR,
+               "plantcell/create: no angle types: add 'angle/types 1' to create_box "
+               "(or 'angles no')");
   if (fluid_type == wall_type)
-    error->all(FLERR, "plantcell/create: fluid_type and wall_type must differ (both {})", fluid_type);
+    error->all(FLERR, "plantcell/create: fluid_type and wall_type must differ (both {})",
+               fluid_type);
   if (jitter > 0.0 && !atom->rmass_flag)
-    error->all(FLERR, "plantcell/create: jitter gives every cell its own particle masses: needs "
-                      "per-atom masses (fix property/atom rmass)");
+    error->all(FLERR,
+               "plantcell/create: jitter gives every cell its own particle masses: needs "
+               "per-atom masses (fix property/atom rmass)");
   if (periodic && center_given)
-    error->all(FLERR, "plantcell/create: a periodic tissue starts at the box corner; drop 'center'");
+    error->all(FLERR,
+               "plantcell/create: a periodic tissue starts at the box corner; drop 'center'");
 
   // ---- the cell template: the seed's single cell, or the unit cell derived from it
 
   const int nwall_default = unit_cells ? UNIT_WALL : SINGLE_WALL;
   if (nwall < 0) nwall = nwall_default;
   if (shape == CellShape::HEXAGON && nwall % 6)
-    error->all(FLERR, "plantcell/create: a hexagonal cell needs a multiple of 6 wall particles "
-                      "(wall = {})", nwall);
+    error->all(FLERR,
+               "plantcell/create: a hexagonal cell needs a multiple of 6 wall particles "
+               "(wall = {})",
+               nwall);
   CellTemplate cell;
   if (!unit_cells) {
     if (nfluid < 0 && spacing < 0.0) nfluid = SINGLE_FLUID;
@@ -281,9 +316,11 @@ void PlantCellCreate::command(int narg, char **arg)
     const CellTemplate single =
         make_template(shape, SINGLE_WALL, diameter, SINGLE_FLUID, -1.0, 0.0, margin);
     const double scale = std::sqrt((double) CELLS_PER_UNIT);
-    const double fluid_edge_single = single.wall.apothem() - (single.fluid_inset - 0.5 * single.fluid_spacing);
+    const double fluid_edge_single =
+        single.wall.apothem() - (single.fluid_inset - 0.5 * single.fluid_spacing);
     const WallPolygon unit_wall{shape, nwall, scale * diameter};
-    const double strip = unit_wall.apothem() - scale * fluid_edge_single;    // wall line to fluid edge
+    const double strip =
+        unit_wall.apothem() - scale * fluid_edge_single;    // wall line to fluid edge
     if (nfluid < 0 && spacing < 0.0) nfluid = UNIT_FLUID;
     cell = make_template(shape, nwall, scale * diameter, nfluid, spacing, strip, 0.5);
   }
@@ -323,11 +360,14 @@ void PlantCellCreate::command(int narg, char **arg)
     if (!periodicity[0] || !periodicity[1])
       error->all(FLERR, "plantcell/create tissue periodic needs a box periodic in x and y");
     if (ny % 2)
-      error->all(FLERR, "plantcell/create tissue periodic needs an even number of rows (Ny = {})", ny);
+      error->all(FLERR, "plantcell/create tissue periodic needs an even number of rows (Ny = {})",
+                 ny);
     const double want[2] = {nx * pitch, ny * pitch * std::sqrt(3.0) / 2.0};
-    if (std::fabs(len[0] - want[0]) > 1e-6 * want[0] || std::fabs(len[1] - want[1]) > 1e-6 * want[1])
-      error->all(FLERR, "plantcell/create tissue periodic: the box must be {:.10g} x {:.10g} "
-                        "(Nx pitch x Ny pitch sqrt(3)/2 with pitch {:.10g}) but is {:.10g} x {:.10g}",
+    if (std::fabs(len[0] - want[0]) > 1e-6 * want[0] ||
+        std::fabs(len[1] - want[1]) > 1e-6 * want[1])
+      error->all(FLERR,
+                 "plantcell/create tissue periodic: the box must be {:.10g} x {:.10g} "
+                 "(Nx pitch x Ny pitch sqrt(3)/2 with pitch {:.10g}) but is {:.10g} x {:.10g}",
                  want[0], want[1], pitch, len[0], len[1]);
     for (auto &p : centres) {
       p.x += lo[0] + 0.5 * pitch;
@@ -341,18 +381,22 @@ void PlantCellCreate::command(int narg, char **arg)
       bmin[0] = std::min(bmin[0], p.x), bmax[0] = std::max(bmax[0], p.x);
       bmin[1] = std::min(bmin[1], p.y), bmax[1] = std::max(bmax[1], p.y);
     }
-    const double shift[2] = {center[0] - 0.5 * (bmin[0] + bmax[0]), center[1] - 0.5 * (bmin[1] + bmax[1])};
+    const double shift[2] = {center[0] - 0.5 * (bmin[0] + bmax[0]),
+                             center[1] - 0.5 * (bmin[1] + bmax[1])};
     for (auto &p : centres) p.x += shift[0], p.y += shift[1];
     for (int d = 0; d < 2; d++) {
       const double smin = bmin[d] + shift[d] - rmax, smax = bmax[d] + shift[d] + rmax;
       if (periodicity[d]) {
         if (smax - smin + gap > len[d])
-          error->all(FLERR, "plantcell/create: the scene ({:.6g} wide in {}) does not fit the "
-                            "periodic box length {:.6g} (with gap {:.6g})",
+          error->all(FLERR,
+                     "plantcell/create: the scene ({:.6g} wide in {}) does not fit the "
+                     "periodic box length {:.6g} (with gap {:.6g})",
                      smax - smin, "xy"[d], len[d], gap);
       } else if (smin < lo[d] || smax > hi[d])
-        error->all(FLERR, "plantcell/create: the scene spans {:.6g} to {:.6g} in {} but the box is "
-                          "{:.6g} to {:.6g}", smin, smax, "xy"[d], lo[d], hi[d]);
+        error->all(FLERR,
+                   "plantcell/create: the scene spans {:.6g} to {:.6g} in {} but the box is "
+                   "{:.6g} to {:.6g}",
+                   smin, smax, "xy"[d], lo[d], hi[d]);
     }
   }
 
@@ -369,9 +413,11 @@ void PlantCellCreate::command(int narg, char **arg)
       atom->avec->grow(atom->nmax);
     }
   } else if (atom->bond_per_atom < bonds_needed || atom->angle_per_atom < angles_needed)
-    error->all(FLERR, "plantcell/create: adding cells to existing atoms needs {} bond(s) and {} "
-                      "angle(s) per atom: use create_box ... extra/bond/per/atom {} "
-                      "extra/angle/per/atom {}", bonds_needed, angles_needed, bonds_needed, angles_needed);
+    error->all(FLERR,
+               "plantcell/create: adding cells to existing atoms needs {} bond(s) and {} "
+               "angle(s) per atom: use create_box ... extra/bond/per/atom {} "
+               "extra/angle/per/atom {}",
+               bonds_needed, angles_needed, bonds_needed, angles_needed);
 
   // ---- first atom ID and cell ID of this scene
 
@@ -397,11 +443,13 @@ void PlantCellCreate::command(int narg, char **arg)
   // grow the per-atom arrays once, not DELTA atoms at a time (O(N) for thousands of cells)
   const bigint nlocal_final = nlocal_previous + (bigint) (c_end - c_begin) * natoms_cell;
   if (nlocal_final > MAXSMALLINT)
-    error->one(FLERR, "plantcell/create: too many atoms on one rank ({})", nlocal_final);
+    PlantCellCompat::error_one(
+        lmp, FLERR, fmt::format("plantcell/create: too many atoms on one rank ({})", nlocal_final));
   if (nlocal_final > atom->nmax) atom->avec->grow((int) nlocal_final);
 
   for (int c = c_begin; c < c_end; c++) {
-    const double s = jitter > 0.0 ? 1.0 + jitter * (2.0 * hashed_uniform(jitter_seed, c) - 1.0) : 1.0;
+    const double s = jitter > 0.0 ? 1.0 + jitter * (2.0 * hashed_uniform(jitter_seed, c) - 1.0)
+                                  : 1.0;
     const tagint first = maxtag_all + (tagint) c * natoms_cell + 1;
     const tagint mol = maxmol_all + c + 1;
     for (int k = 0; k < natoms_cell; k++) {
@@ -431,7 +479,8 @@ void PlantCellCreate::command(int narg, char **arg)
       if (want_angles) {
         // angle (k-1, k, k+1) lives on its centre atom; with newton_bond off also on both ends
         const tagint prev2 = first + (k + nwall - 2) % nwall, next2 = first + (k + 2) % nwall;
-        const tagint angles[3][3] = {{prev, first + k, next}, {first + k, next, next2}, {prev2, prev, first + k}};
+        const tagint angles[3][3] = {
+            {prev, first + k, next}, {first + k, next, next2}, {prev2, prev, first + k}};
         atom->num_angle[n] = 0;
         for (int a = 0; a < angles_needed; a++) {
           const int m = atom->num_angle[n]++;
@@ -467,8 +516,10 @@ void PlantCellCreate::command(int narg, char **arg)
 
   // per-type masses when every cell shares them (no jitter)
   if (jitter == 0.0) {
-    for (const auto &tm : {std::make_pair(fluid_type, cell.fluid_mass), std::make_pair(wall_type, cell.wall_mass)}) {
-      if (atom->mass_setflag[tm.first] && std::fabs(atom->mass[tm.first] - tm.second) > 1e-12 * tm.second && !atom->rmass_flag)
+    for (const auto &tm :
+         {std::make_pair(fluid_type, cell.fluid_mass), std::make_pair(wall_type, cell.wall_mass)}) {
+      if (atom->mass_setflag[tm.first] &&
+          std::fabs(atom->mass[tm.first] - tm.second) > 1e-12 * tm.second && !atom->rmass_flag)
         error->all(FLERR, "plantcell/create: type {} already has mass {} but this scene needs {}",
                    tm.first, atom->mass[tm.first], tm.second);
       atom->set_mass(FLERR, tm.first, tm.second);
@@ -482,20 +533,20 @@ void PlantCellCreate::command(int narg, char **arg)
   MPI_Barrier(world);
   const double seconds = MPI_Wtime() - time_start;
   if (comm->me == 0) {
-    utils::logmesg(lmp,
-                   "plantcell/create: {} cell(s) ({}), {} atoms, {} bonds, {} angles\n"
-                   "  per cell: {} wall + {} fluid particles, equivalent diameter {:.6g}\n"
-                   "  wall spacing {:.6g}, fluid spacing {:.6g}, wall-to-fluid margin {:.6g}, "
-                   "gap {:.6g}, pitch {:.6g}\n"
-                   "  particle mass: fluid {:.6g}, wall {:.6g} (density {:.6g}, wall density {:.6g}, "
-                   "thickness {:.6g}); cell fluid mass {:.6g}\n"
-                   "  atom IDs {}-{}, cell (molecule) IDs {}-{}\n"
-                   "  plantcell/create CPU = {:.3f} seconds\n",
-                   ncells, unit_cells ? "unit cells" : "cells", created, (bigint) ncells * nwall,
-                   want_angles ? (bigint) ncells * nwall : 0, nwall, nfluid_cell,
-                   cell.wall.diameter, wall_spacing, cell.fluid_spacing, cell.fluid_inset, gap, pitch,
-                   cell.fluid_mass, cell.wall_mass, density, wall_density, thickness,
-                   cell.fluid_mass * nfluid_cell, maxtag_all + 1, maxtag_all + created,
-                   maxmol_all + 1, maxmol_all + ncells, seconds);
+    utils::logmesg(
+        lmp,
+        "plantcell/create: {} cell(s) ({}), {} atoms, {} bonds, {} angles\n"
+        "  per cell: {} wall + {} fluid particles, equivalent diameter {:.6g}\n"
+        "  wall spacing {:.6g}, fluid spacing {:.6g}, wall-to-fluid margin {:.6g}, "
+        "gap {:.6g}, pitch {:.6g}\n"
+        "  particle mass: fluid {:.6g}, wall {:.6g} (density {:.6g}, wall density {:.6g}, "
+        "thickness {:.6g}); cell fluid mass {:.6g}\n"
+        "  atom IDs {}-{}, cell (molecule) IDs {}-{}\n"
+        "  plantcell/create CPU = {:.3f} seconds\n",
+        ncells, unit_cells ? "unit cells" : "cells", created, (bigint) ncells * nwall,
+        want_angles ? (bigint) ncells * nwall : 0, nwall, nfluid_cell, cell.wall.diameter,
+        wall_spacing, cell.fluid_spacing, cell.fluid_inset, gap, pitch, cell.fluid_mass,
+        cell.wall_mass, density, wall_density, thickness, cell.fluid_mass * nfluid_cell,
+        maxtag_all + 1, maxtag_all + created, maxmol_all + 1, maxmol_all + ncells, seconds);
   }
 }

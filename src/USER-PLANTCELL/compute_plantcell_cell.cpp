@@ -44,8 +44,21 @@ using namespace PlantCell;
 namespace {
 
 // pass-1 sums per cell
-enum { S_NWALL, S_X, S_Y, S_NFLUID, S_FMASS, S_PRESSURE, S_RHO, S_NBOND, S_BLEN, S_STRETCH,
-       S_FORCE, S_NSTEP, S_NSUMS };
+enum {
+  S_NWALL,
+  S_X,
+  S_Y,
+  S_NFLUID,
+  S_FMASS,
+  S_PRESSURE,
+  S_RHO,
+  S_NBOND,
+  S_BLEN,
+  S_STRETCH,
+  S_FORCE,
+  S_NSTEP,
+  S_NSUMS
+};
 // pass-1 minima per cell: lowest wall ID, minus the highest wall ID
 enum { R_TMIN, R_MTMAX, R_NRING };
 
@@ -58,8 +71,9 @@ ComputePlantCellCell::ComputePlantCellCell(LAMMPS *lmp, int narg, char **arg) :
     table(nullptr), warned_ring(false)
 {
   if (!atom->molecule_flag)
-    error->all(FLERR, "Compute plantcell/cell needs molecule IDs (cell IDs): use atom_style "
-                      "hybrid angle sph or hybrid bond sph");
+    error->all(FLERR,
+               "Compute plantcell/cell needs molecule IDs (cell IDs): use atom_style "
+               "hybrid angle sph or hybrid bond sph");
   const int ntypes = atom->ntypes;
   is_fluid.assign(ntypes + 1, 0);
   is_wall.assign(ntypes + 1, 0);
@@ -68,17 +82,21 @@ ComputePlantCellCell::ComputePlantCellCell(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     if (iarg + 2 > narg)
       error->all(FLERR, "Compute plantcell/cell: missing value after '{}'", arg[iarg]);
-    if (strcmp(arg[iarg], "fluid_type") == 0) fluid_types = arg[iarg + 1];
-    else if (strcmp(arg[iarg], "wall_type") == 0) wall_types = arg[iarg + 1];
+    if (strcmp(arg[iarg], "fluid_type") == 0)
+      fluid_types = arg[iarg + 1];
+    else if (strcmp(arg[iarg], "wall_type") == 0)
+      wall_types = arg[iarg + 1];
     else if (strcmp(arg[iarg], "h") == 0) {
       h_keyword = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (h_keyword <= 0.0)
-        error->all(FLERR, "Compute plantcell/cell smoothing length h = {} must be > 0", arg[iarg + 1]);
+        error->all(FLERR, "Compute plantcell/cell smoothing length h = {} must be > 0",
+                   arg[iarg + 1]);
     } else
       error->all(FLERR, "Compute plantcell/cell: unknown keyword '{}'", arg[iarg]);
     iarg += 2;
   }
-  for (auto spec : {std::make_pair(&fluid_types, &is_fluid), std::make_pair(&wall_types, &is_wall)}) {
+  for (auto spec :
+       {std::make_pair(&fluid_types, &is_fluid), std::make_pair(&wall_types, &is_wall)}) {
     int lo, hi;
     utils::bounds(FLERR, *spec.first, 1, ntypes, lo, hi, error);
     if (lo < 1 || hi > ntypes)
@@ -115,14 +133,17 @@ void ComputePlantCellCell::init()
 {
   // the fluid model: the pair style itself or a unique plantcell/sph sub-style of pair hybrid
   fluid = dynamic_cast<FluidModel *>(force->pair);
-  if (!fluid && force->pair) fluid = dynamic_cast<FluidModel *>(force->pair_match("plantcell/sph", 1));
+  if (!fluid && force->pair)
+    fluid = dynamic_cast<FluidModel *>(force->pair_match("plantcell/sph", 1));
   h = h_keyword > 0.0 ? h_keyword : (fluid ? fluid->smoothing_length() : 0.0);
   if (h <= 0.0)
-    error->all(FLERR, "Compute plantcell/cell needs the smoothing length h (neighbours within 2h): "
-                      "use pair_style plantcell/sph or the keyword h");
+    error->all(FLERR,
+               "Compute plantcell/cell needs the smoothing length h (neighbours within 2h): "
+               "use pair_style plantcell/sph or the keyword h");
   if (!fluid && comm->me == 0)
-    error->warning(FLERR, "Compute plantcell/cell: no plantcell/sph pair style: the pressure, "
-                          "wall-force theory and consistency columns are 0");
+    error->warning(FLERR,
+                   "Compute plantcell/cell: no plantcell/sph pair style: the pressure, "
+                   "wall-force theory and consistency columns are 0");
 
   const double list_cutoff = KERNEL_SUPPORT * h + neighbor->skin;
   double ghost_cutoff = comm->cutghostuser;
@@ -226,7 +247,10 @@ void ComputePlantCellCell::compute_array()
         if (btype <= 0 || (!force->newton_bond && partner < tag[i])) continue;
         int j = atom->map(partner);
         if (j < 0)
-          error->one(FLERR, "Compute plantcell/cell: bond atom {} of atom {} missing", partner, tag[i]);
+          PlantCellCompat::error_one(
+              lmp, FLERR,
+              fmt::format("Compute plantcell/cell: bond atom {} of atom {} missing", partner,
+                          tag[i]));
         j = domain->closest_image(i, j);
         if (molecule[j] != molecule[i] || !is_wall[type[j]]) continue;
         const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
@@ -259,15 +283,17 @@ void ComputePlantCellCell::compute_array()
   if (misordered && !warned_ring) {
     warned_ring = true;
     if (comm->me == 0)
-      error->warning(FLERR, "Compute plantcell/cell: the wall bonds of cell {} do not form one "
-                            "ring in atom-ID order; its polygon metrics are not meaningful",
+      error->warning(FLERR,
+                     "Compute plantcell/cell: the wall bonds of cell {} do not form one "
+                     "ring in atom-ID order; its polygon metrics are not meaningful",
                      misordered);
   }
 
   // ---- pass 2: polygon sums over the edges k -> k+1 owned here
 
   std::fill(shape_sums.begin(), shape_sums.end(), 0.0);
-  std::fill(reach2.begin(), reach2.end(), 0.0);    // minus the squared distance of the farthest vertex
+  std::fill(reach2.begin(), reach2.end(),
+            0.0);    // minus the squared distance of the farthest vertex
   for (int i = 0; i < nlocal; i++) {
     const int c = cell_of(i);
     if (c < 0 || !is_wall[type[i]]) continue;
@@ -277,8 +303,11 @@ void ComputePlantCellCell::compute_array()
     const tagint next = tag[i] < tmax ? tag[i] + 1 : tmin;
     int j = atom->map(next);
     if (j < 0)
-      error->one(FLERR, "Compute plantcell/cell: wall atom {} (ring neighbour of {}) missing: "
-                        "increase the ghost cutoff", next, tag[i]);
+      PlantCellCompat::error_one(
+          lmp, FLERR,
+          fmt::format("Compute plantcell/cell: wall atom {} (ring neighbour of {}) missing: "
+                      "increase the ghost cutoff",
+                      next, tag[i]));
     j = domain->closest_image(i, j);
     double xu[3];
     domain->unmap(x[i], image[i], xu);
@@ -288,7 +317,8 @@ void ComputePlantCellCell::compute_array()
     add_edge_terms(ax, ay, bx, by, p);
     reach2[c] = MIN(reach2[c], -(ax * ax + ay * ay));
   }
-  MPI_Allreduce(MPI_IN_PLACE, shape_sums.data(), (int) shape_sums.size(), MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(MPI_IN_PLACE, shape_sums.data(), (int) shape_sums.size(), MPI_DOUBLE, MPI_SUM,
+                world);
   MPI_Allreduce(MPI_IN_PLACE, reach2.data(), ncells, MPI_DOUBLE, MPI_MIN, world);
 
   std::vector<int> orientation(ncells, 0);
@@ -331,7 +361,8 @@ void ComputePlantCellCell::compute_array()
 
   neighbor->build_one(list);
   const double support_sq = KERNEL_SUPPORT * KERNEL_SUPPORT * h * h;
-  const double list_cutoff_sq = (KERNEL_SUPPORT * h + neighbor->skin) * (KERNEL_SUPPORT * h + neighbor->skin);
+  const double list_cutoff_sq =
+      (KERNEL_SUPPORT * h + neighbor->skin) * (KERNEL_SUPPORT * h + neighbor->skin);
   std::fill(leaks.begin(), leaks.end(), 0.0);
   double nmax = 0.0, nmin = (double) MAXSMALLINT, nsum = 0.0, nnone = 0.0, ncounted = 0.0;
   for (int ii = 0; ii < list->inum; ii++) {
@@ -355,7 +386,8 @@ void ComputePlantCellCell::compute_array()
       // the two wall edges at vertex j, directed in ring order; a ring neighbour of a ghost j
       // may lie beyond the ghost region, and then its closest image is a far one: skip that edge
       // (in the Voronoi region of vertex j either edge gives the right side)
-      const tagint prev = tag[j] > tmin ? tag[j] - 1 : tmax, next = tag[j] < tmax ? tag[j] + 1 : tmin;
+      const tagint prev = tag[j] > tmin ? tag[j] - 1 : tmax,
+                   next = tag[j] < tmax ? tag[j] + 1 : tmin;
       const Vec2 v{x[j][0], x[j][1]};
       for (const tagint t : {prev, next}) {
         int k = atom->map(t);
@@ -363,8 +395,10 @@ void ComputePlantCellCell::compute_array()
         k = domain->closest_image(j, k);
         const Vec2 w{x[k][0], x[k][1]};
         if ((w.x - v.x) * (w.x - v.x) + (w.y - v.y) * (w.y - v.y) > list_cutoff_sq) continue;
-        if (t == prev) nearest.add_edge(w, v, p);
-        else nearest.add_edge(v, w, p);
+        if (t == prev)
+          nearest.add_edge(w, v, p);
+        else
+          nearest.add_edge(v, w, p);
       }
     }
     if (!is_fluid[type[i]]) continue;

@@ -31,11 +31,13 @@ using namespace PlantCell;
 /* ---------------------------------------------------------------------- */
 
 ComputePlantCellRhosumAtom::ComputePlantCellRhosumAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), kernel(KernelKind::CUBIC), thickness(1.0), nmax(0), rhosum(nullptr), list(nullptr)
+    Compute(lmp, narg, arg), kernel(KernelKind::CUBIC), thickness(1.0), nmax(0), rhosum(nullptr),
+    list(nullptr)
 {
   if (narg < 4)
-    error->all(FLERR, "Illegal compute plantcell/rhosum/atom command: expected "
-                      "'compute ID group plantcell/rhosum/atom h [kernel name]'");
+    error->all(FLERR,
+               "Illegal compute plantcell/rhosum/atom command: expected "
+               "'compute ID group plantcell/rhosum/atom h [kernel name]'");
   h = utils::numeric(FLERR, arg[3], false, lmp);
   if (h <= 0.0)
     error->all(FLERR, "Compute plantcell/rhosum/atom smoothing length h = {} must be > 0", arg[3]);
@@ -53,7 +55,8 @@ ComputePlantCellRhosumAtom::ComputePlantCellRhosumAtom(LAMMPS *lmp, int narg, ch
       if (iarg + 2 > narg) error->all(FLERR, "Compute plantcell/rhosum/atom: missing thickness");
       thickness = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (thickness <= 0.0)
-        error->all(FLERR, "Compute plantcell/rhosum/atom thickness = {} must be > 0", arg[iarg + 1]);
+        error->all(FLERR, "Compute plantcell/rhosum/atom thickness = {} must be > 0",
+                   arg[iarg + 1]);
       iarg += 2;
     } else
       error->all(FLERR, "Compute plantcell/rhosum/atom: unknown keyword '{}'", arg[iarg]);
@@ -107,7 +110,9 @@ void ComputePlantCellRhosumAtom::compute_peratom()
     vector_atom = rhosum;
   }
   neighbor->build_one(list);
-  with_kernel(kernel, h, domain->dimension, [this](const auto &k) { sum_density(k); });
+  with_kernel(kernel, h, domain->dimension, [this](const auto &k) {
+    sum_density(k);
+  });
 }
 
 /* ---------------------------------------------------------------------- */
@@ -120,16 +125,19 @@ template <class K> void ComputePlantCellRhosumAtom::sum_density(const BoundKerne
   const double *rmass = atom->rmass;
   const double *mass = atom->mass;
   const double inv_thickness = domain->dimension == 2 ? 1.0 / thickness : 1.0;
-  auto mass_of = [&](int k) { return rmass ? rmass[k] : mass[type[k]]; };
-  auto every_neighbour = [](int) { return true; };
+  auto mass_of = [&](int k) {
+    return rmass ? rmass[k] : mass[type[k]];
+  };
+  auto every_neighbour = [](int) {
+    return true;
+  };
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    rhosum[i] = (mask[i] & groupbit)
-        ? inv_thickness *
-            summation_density(w, i, list->firstneigh[i], list->numneigh[i], NEIGHMASK, x,
-                              mass_of, every_neighbour)
-        : 0.0;
+    rhosum[i] = (mask[i] & groupbit) ? inv_thickness *
+            summation_density(w, i, list->firstneigh[i], list->numneigh[i], NEIGHMASK, x, mass_of,
+                              every_neighbour)
+                                     : 0.0;
   }
 }
 

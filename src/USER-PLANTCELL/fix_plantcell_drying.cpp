@@ -60,9 +60,9 @@ std::string joined(const std::vector<double> &values)
 constexpr int RESTART_FORMAT = 1;    // version of the restart record
 enum CommStage { COMM_MASS, COMM_RHO };
 const char *const COLUMN_NAMES[FixPlantCellDrying::NCOLUMNS] = {
-    "stage", "x", "A/A0", "D/D0", "P/P0", "R/R0", "elongation", "compactness", "turgor",
-    "density", "consistency", "leaks", "dmin/spacing", "neigh_max", "mass/m0", "thickness",
-    "steps", "converged", "walltime"};
+    "stage",       "x",         "A/A0",    "D/D0",        "P/P0",    "R/R0",         "elongation",
+    "compactness", "turgor",    "density", "consistency", "leaks",   "dmin/spacing", "neigh_max",
+    "mass/m0",     "thickness", "steps",   "converged",   "walltime"};
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -75,15 +75,15 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), schedule({1.0, 0.8, 0.6, 0.4, 0.2}), solids(0.14),
     thickness_law(ThicknessLaw::PLANE_STRAIN), contraction(0.15), stiffening(0.0),
     kernel(KernelKind::CUBIC), ke_tol(1e-3), area_tol(1e-4), max_steps(50000), ramp(10),
-    ambient(0.0), fp(nullptr), stage(0), x_applied(1.0), ramp_step(0), stage_start(-1), have_reference(false), ref_area(0.0),
-    ref_diameter(0.0), ref_perimeter(0.0), ref_roundness(0.0), fresh_mass(0.0),
-    fresh_thickness(0.0), thickness(0.0), convergence(1e-3, 1e-4), cell(nullptr),
-    fluid(nullptr), list(nullptr), stopped_run(false), stage_wall_start(0.0),
-    comm_stage(COMM_MASS)
+    ambient(0.0), fp(nullptr), stage(0), x_applied(1.0), ramp_step(0), stage_start(-1),
+    have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0), ref_roundness(0.0),
+    fresh_mass(0.0), fresh_thickness(0.0), thickness(0.0), convergence(1e-3, 1e-4), cell(nullptr),
+    fluid(nullptr), list(nullptr), stopped_run(false), stage_wall_start(0.0), comm_stage(COMM_MASS)
 {
   if (narg < 5 || strcmp(arg[3], "cell") != 0)
-    error->all(FLERR, "Illegal fix plantcell/drying command: expected 'fix ID group "
-                      "plantcell/drying cell CELL_ID keyword value ...'");
+    error->all(FLERR,
+               "Illegal fix plantcell/drying command: expected 'fix ID group "
+               "plantcell/drying cell CELL_ID keyword value ...'");
   cell_id = arg[4];
   std::string file;
   nevery = 100;
@@ -103,9 +103,11 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
       if (schedule.empty())
         error->all(FLERR, "Fix plantcell/drying: schedule needs at least one moisture x = X/X0");
       if (bad >= 0)
-        error->all(FLERR, "Fix plantcell/drying: schedule entry {} (x = {}) must lie in (0, 1] "
+        error->all(FLERR,
+                   "Fix plantcell/drying: schedule entry {} (x = {}) must lie in (0, 1] "
                    "and below the entry before it: the schedule is a strictly decreasing list "
-                   "of X/X0", bad + 1, schedule[bad]);
+                   "of X/X0",
+                   bad + 1, schedule[bad]);
       continue;
     } else if (key == "solids") {
       solids = utils::numeric(FLERR, value("solids"), false, lmp);
@@ -113,8 +115,10 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix plantcell/drying: solids fraction {} must be in [0, 1)", solids);
     } else if (key == "thickness") {
       const std::string law = value("thickness");
-      if (law == "plane") thickness_law = ThicknessLaw::PLANE_STRAIN;
-      else if (law == "isotropic") thickness_law = ThicknessLaw::ISOTROPIC;
+      if (law == "plane")
+        thickness_law = ThicknessLaw::PLANE_STRAIN;
+      else if (law == "isotropic")
+        thickness_law = ThicknessLaw::ISOTROPIC;
       else
         error->all(FLERR, "Fix plantcell/drying: thickness law '{}' must be plane or isotropic",
                    law);
@@ -161,11 +165,13 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
   }
   // the wall rest length must stay positive at the driest stage
   if (rest_length_factor(schedule.back(), contraction) <= 0.0)
-    error->all(FLERR, "Fix plantcell/drying: contraction {} leaves no wall at x = {}",
-               contraction, schedule.back());
+    error->all(FLERR, "Fix plantcell/drying: contraction {} leaves no wall at x = {}", contraction,
+               schedule.back());
   if (max_steps <= (bigint) ramp * nevery)
-    error->all(FLERR, "Fix plantcell/drying: max_steps {} leaves no relaxation after the ramp of "
-               "{} increments every {} steps", max_steps, ramp, nevery);
+    error->all(FLERR,
+               "Fix plantcell/drying: max_steps {} leaves no relaxation after the ramp of "
+               "{} increments every {} steps",
+               max_steps, ramp, nevery);
   convergence = StageConvergence(ke_tol, area_tol);
 
   vector_flag = 1;
@@ -181,7 +187,9 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
 
   if (!file.empty() && comm->me == 0) {
     fp = fopen(file.c_str(), "w");
-    if (!fp) error->one(FLERR, "Fix plantcell/drying: cannot open file {}", file);
+    if (!fp)
+      PlantCellCompat::error_one(lmp, FLERR,
+                                 fmt::format("Fix plantcell/drying: cannot open file {}", file));
     write_header();
   }
 }
@@ -205,8 +213,7 @@ int FixPlantCellDrying::setmask()
 void FixPlantCellDrying::init()
 {
   const int icompute = modify->find_compute(cell_id);
-  if (icompute < 0)
-    error->all(FLERR, "Fix plantcell/drying: compute {} does not exist", cell_id);
+  if (icompute < 0) error->all(FLERR, "Fix plantcell/drying: compute {} does not exist", cell_id);
   cell = modify->compute[icompute];
   if (!dynamic_cast<ComputePlantCellCell *>(cell))
     error->all(FLERR, "Fix plantcell/drying: compute {} is style {}, not plantcell/cell", cell_id,
@@ -217,8 +224,9 @@ void FixPlantCellDrying::init()
   if (!fluid && force->pair)
     fluid = dynamic_cast<FluidModel *>(force->pair_match("plantcell/sph", 1));
   if (!fluid)
-    error->all(FLERR, "Fix plantcell/drying requires pair_style plantcell/sph (also as a hybrid "
-                      "sub-style)");
+    error->all(FLERR,
+               "Fix plantcell/drying requires pair_style plantcell/sph (also as a hybrid "
+               "sub-style)");
 
   walls.clear();
   if (auto hybrid = dynamic_cast<BondHybrid *>(force->bond)) {
@@ -227,8 +235,10 @@ void FixPlantCellDrying::init()
   } else if (auto w = dynamic_cast<WallModel *>(force->bond))
     walls.push_back(w);
   if (walls.empty() && (contraction > 0.0 || stiffening > 0.0))
-    error->all(FLERR, "Fix plantcell/drying: wall contraction {} or stiffening {} needs "
-               "bond_style plantcell/wall", contraction, stiffening);
+    error->all(FLERR,
+               "Fix plantcell/drying: wall contraction {} or stiffening {} needs "
+               "bond_style plantcell/wall",
+               contraction, stiffening);
 
   // per-type masses dry every atom of the type: the group must hold all of them
   if (!atom->rmass_flag) {
@@ -242,22 +252,26 @@ void FixPlantCellDrying::init()
     for (int t = 1; t <= ntypes; t++) {
       const bigint in_group = total[ntypes + 1 + t];
       if (in_group > 0 && in_group < total[t])
-        error->all(FLERR, "Fix plantcell/drying: atom type {} has {} of its {} atoms outside "
+        error->all(FLERR,
+                   "Fix plantcell/drying: atom type {} has {} of its {} atoms outside "
                    "group {}; per-type masses would dry them too: put the whole type in the "
-                   "group or use per-atom masses (fix property/atom rmass)", t,
-                   total[t] - in_group, total[t], group->names[igroup]);
+                   "group or use per-atom masses (fix property/atom rmass)",
+                   t, total[t] - in_group, total[t], group->names[igroup]);
     }
   }
 
   if (ambient > 0.0 && !atom->molecular)
-    error->all(FLERR, "Fix plantcell/drying: ambient pressure {} needs the wall rings' bonds "
-               "(a molecular atom style)", ambient);
+    error->all(FLERR,
+               "Fix plantcell/drying: ambient pressure {} needs the wall rings' bonds "
+               "(a molecular atom style)",
+               ambient);
 
   bool damped = false;
   for (int ifix = 0; ifix < modify->nfix; ifix++)
     if (strcmp(modify->fix[ifix]->style, "viscous") == 0) damped = true;
   if (!damped && comm->me == 0)
-    error->warning(FLERR, "Fix plantcell/drying: no fix viscous: the stages relax by the fluid "
+    error->warning(FLERR,
+                   "Fix plantcell/drying: no fix viscous: the stages relax by the fluid "
                    "viscosity alone and may end at the step cap");
 
   const double h = fluid->smoothing_length();
@@ -290,9 +304,10 @@ void FixPlantCellDrying::setup(int)
   if (fresh_mass == 0.0) {
     fresh_mass = group_mass();
     if (comm->me == 0)
-      utils::logmesg(lmp, "Fix plantcell/drying: {} stages, x = {}; fresh group mass {:.10g}, "
-                     "slab thickness {}\n", schedule.size(), joined(schedule), fresh_mass,
-                     fresh_thickness);
+      utils::logmesg(lmp,
+                     "Fix plantcell/drying: {} stages, x = {}; fresh group mass {:.10g}, "
+                     "slab thickness {}\n",
+                     schedule.size(), joined(schedule), fresh_mass, fresh_thickness);
   }
   // without a fresh stage (x = 1) in the schedule the input state is the reference
   if (!have_reference && schedule[0] < 1.0) {
@@ -331,8 +346,11 @@ bool FixPlantCellDrying::ring_neighbours(int i, int &prev, int &next) const
   prev = atom->map(lo);
   next = atom->map(hi);
   if (prev < 0 || next < 0)
-    error->one(FLERR, "Fix plantcell/drying: ring neighbour {} or {} of wall atom {} is not "
-               "available on this rank; increase the communication cutoff", lo, hi, tag);
+    PlantCellCompat::error_one(
+        lmp, FLERR,
+        fmt::format("Fix plantcell/drying: ring neighbour {} or {} of wall atom {} is not "
+                    "available on this rank; increase the communication cutoff",
+                    lo, hi, tag));
   prev = domain->closest_image(i, prev);
   next = domain->closest_image(i, next);
   return true;
@@ -464,7 +482,8 @@ void FixPlantCellDrying::finish_stage(bool converged)
   const double force_theory = turgor * 0.5 * m[C::DIAMETER] * thickness;
   row[TURGOR] = turgor;
   row[DENSITY] = m[C::DENSITY];
-  row[CONSISTENCY] = ambient == 0.0 ? m[C::CONSISTENCY]
+  row[CONSISTENCY] = ambient == 0.0
+      ? m[C::CONSISTENCY]
       : (force_theory != 0.0 ? (m[C::BOND_FORCE] - force_theory) / force_theory : 0.0);
   row[LEAKS] = m[C::LEAKS_TOTAL];
   row[MIN_DISTANCE] = spacing > 0.0 ? dmin / spacing : 0.0;
@@ -487,9 +506,10 @@ void FixPlantCellDrying::finish_stage(bool converged)
                    row[DIAMETER_RATIO], row[PERIMETER_RATIO], row[ROUNDNESS_RATIO], row[TURGOR],
                    row[CONSISTENCY], row[LEAKS], row[MIN_DISTANCE]);
     if (!converged)
-      error->warning(FLERR, "Fix plantcell/drying: stage {} (x = {}) hit the step cap {} before "
-                     "converging (kinetic energy {:.3g} of its stage peak {:.3g})", stage + 1,
-                     schedule[stage], max_steps, kinetic_energy(), convergence.peak());
+      error->warning(FLERR,
+                     "Fix plantcell/drying: stage {} (x = {}) hit the step cap {} before "
+                     "converging (kinetic energy {:.3g} of its stage peak {:.3g})",
+                     stage + 1, schedule[stage], max_steps, kinetic_energy(), convergence.peak());
   } else if (!converged)
     kinetic_energy();    // collective
 
@@ -567,9 +587,11 @@ void FixPlantCellDrying::apply_wall_laws()
     if (stiffening > 0.0) {
       const double dt_limit = w->timestep_limit();
       if (update->dt > dt_limit)
-        error->all(FLERR, "Fix plantcell/drying: at x = {} the wall stiffening {} lowers the "
+        error->all(FLERR,
+                   "Fix plantcell/drying: at x = {} the wall stiffening {} lowers the "
                    "stable time step of the wall springs to {:.4g} below dt = {}; reduce the "
-                   "timestep", x_applied, stiffening, dt_limit, update->dt);
+                   "timestep",
+                   x_applied, stiffening, dt_limit, update->dt);
     }
   }
 }
@@ -602,12 +624,16 @@ void FixPlantCellDrying::summation_densities(std::vector<double> &out)
   const double *rmass = atom->rmass_flag ? atom->rmass : nullptr;
   const double *mass = atom->mass;
   const tagint *mol = atom->molecule;
-  auto mass_of = [&](int k) { return rmass ? rmass[k] : mass[type[k]]; };
+  auto mass_of = [&](int k) {
+    return rmass ? rmass[k] : mass[type[k]];
+  };
   with_kernel(kernel, fluid->smoothing_length(), domain->dimension, [&](const auto &w) {
     for (int ii = 0; ii < list->inum; ii++) {
       const int i = list->ilist[ii];
       const tagint moli = mol ? mol[i] : 0;
-      auto same_cell = [&](int j) { return !mol || mol[j] == moli; };
+      auto same_cell = [&](int j) {
+        return !mol || mol[j] == moli;
+      };
       out[i] = summation_density(w, i, list->firstneigh[i], list->numneigh[i], NEIGHMASK, x,
                                  mass_of, same_cell);
     }
@@ -694,9 +720,11 @@ double FixPlantCellDrying::compute_array(int i, int j)
 
 void FixPlantCellDrying::write_header()
 {
-  fmt::print(fp, "# fix plantcell/drying {}: one row per stage; ratios to the fresh state; "
+  fmt::print(fp,
+             "# fix plantcell/drying {}: one row per stage; ratios to the fresh state; "
              "turgor in pressure units; density in mass/volume; dmin/spacing = smallest group "
-             "pair distance over sqrt(cell area per group particle); walltime in s\n", id);
+             "pair distance over sqrt(cell area per group particle); walltime in s\n",
+             id);
   for (int c = 0; c < NCOLUMNS; c++) fmt::print(fp, "{}{}", c ? "," : "", COLUMN_NAMES[c]);
   fmt::print(fp, "\n");
   fflush(fp);
@@ -734,10 +762,11 @@ void FixPlantCellDrying::write_restart(FILE *file)
   std::vector<double> buf = {(double) RESTART_FORMAT, (double) schedule.size()};
   buf.insert(buf.end(), schedule.begin(), schedule.end());
   const StageConvergence::State s = convergence.state();
-  buf.insert(buf.end(), {(double) stage, x_applied, (double) ramp_step, (double) stage_start, (double) have_reference,
-                         ref_area, ref_diameter, ref_perimeter, ref_roundness, fresh_mass,
-                         fresh_thickness, thickness, s.ke_peak, s.previous_metric,
-                         (double) s.have_metric, (double) rows.size()});
+  buf.insert(buf.end(),
+             {(double) stage, x_applied, (double) ramp_step, (double) stage_start,
+              (double) have_reference, ref_area, ref_diameter, ref_perimeter, ref_roundness,
+              fresh_mass, fresh_thickness, thickness, s.ke_peak, s.previous_metric,
+              (double) s.have_metric, (double) rows.size()});
   buf.insert(buf.end(), rows.begin(), rows.end());
   if (comm->me == 0) {
     const int size = (int) (buf.size() * sizeof(double));
@@ -757,8 +786,10 @@ void FixPlantCellDrying::restart(char *raw)
   const std::vector<double> stored(buf + k, buf + k + n);
   k += n;
   if (stored != schedule)
-    error->all(FLERR, "Fix plantcell/drying: the restart file continues the schedule x = {}, "
-               "not x = {}", joined(stored), joined(schedule));
+    error->all(FLERR,
+               "Fix plantcell/drying: the restart file continues the schedule x = {}, "
+               "not x = {}",
+               joined(stored), joined(schedule));
   stage = (int) buf[k++];
   x_applied = buf[k++];
   ramp_step = (int) buf[k++];

@@ -21,11 +21,12 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair.h"
+#include "plantcell_compat.h"
 #include "update.h"
 
 #include <algorithm>
-#include <cmath>
 #include <climits>
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -37,8 +38,7 @@ FixPlantCellFN::FixPlantCellFN(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), policy(AUTO), radius_factor(1.5), radius(0.0), support(0.0),
     active_cutoff(0.0), check_every(0), built(0), rebuild_requested(0), maxpartner(1),
     npartner(nullptr), partner(nullptr), x_build(nullptr), active(nullptr), partner_builds(0),
-    active_builds(0), missed_pairs(0), stats_max(0), stats_min(0), stats_none(0),
-    stats_average(0.0)
+    active_builds(0), missed_pairs(0), stats_max(0), stats_min(0), stats_none(0), stats_average(0.0)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -46,13 +46,15 @@ FixPlantCellFN::FixPlantCellFN(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "radius") == 0) {
       radius_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (radius_factor < 1.0)
-        error->all(FLERR,
-                   "Fix plantcell/fn radius = {} must be >= 1 (units of the pair cutoff 2h)",
+        error->all(FLERR, "Fix plantcell/fn radius = {} must be >= 1 (units of the pair cutoff 2h)",
                    arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "rebuild") == 0) {
-      if (strcmp(arg[iarg + 1], "never") == 0) policy = NEVER;
-      else if (strcmp(arg[iarg + 1], "run") == 0) policy = RUN;
-      else if (strcmp(arg[iarg + 1], "auto") == 0) policy = AUTO;
+      if (strcmp(arg[iarg + 1], "never") == 0)
+        policy = NEVER;
+      else if (strcmp(arg[iarg + 1], "run") == 0)
+        policy = RUN;
+      else if (strcmp(arg[iarg + 1], "auto") == 0)
+        policy = AUTO;
       else
         error->all(FLERR, "Fix plantcell/fn rebuild = '{}': expected never, run or auto",
                    arg[iarg + 1]);
@@ -115,8 +117,10 @@ void FixPlantCellFN::init()
     error->all(FLERR, "Fix plantcell/fn needs an atom map: use atom_modify map array");
   if (!force->pair) error->all(FLERR, "Fix plantcell/fn needs a pair style");
   if (!force->pair_match("plantcell/sph", 0) && comm->me == 0)
-    error->warning(FLERR, "Fix plantcell/fn: no pair style plantcell/sph uses the fixed "
-                          "neighbourhoods; pair style {} keeps its own list", force->pair_style);
+    error->warning(FLERR,
+                   "Fix plantcell/fn: no pair style plantcell/sph uses the fixed "
+                   "neighbourhoods; pair style {} keeps its own list",
+                   force->pair_style);
   support = force->pair->cutforce;
   radius = radius_factor * support;
   active_cutoff = std::min(radius, support + neighbor->skin);
@@ -128,8 +132,9 @@ void FixPlantCellFN::init()
   if (comm->cutghostuser < needed) {
     comm->cutghostuser = needed;
     if (comm->me == 0)
-      utils::logmesg(lmp, "fix plantcell/fn: ghost cutoff set to {:.6g} (radius {:.6g}, pair "
-                          "cutoff {:.6g}, skin {:.6g})\n",
+      utils::logmesg(lmp,
+                     "fix plantcell/fn: ghost cutoff set to {:.6g} (radius {:.6g}, pair "
+                     "cutoff {:.6g}, skin {:.6g})\n",
                      needed, radius, support, neighbor->skin);
   }
 }
@@ -302,10 +307,12 @@ void FixPlantCellFN::build_active()
     for (int k = 0; k < npartner[i]; k++) {
       int j = atom->map(partner[i][k]);
       if (j < 0)
-        error->one(FLERR,
-                   "Fix plantcell/fn: partner atom {} of atom {} is not within the ghost cutoff "
-                   "{:.6g} at step {}; use rebuild auto or a larger comm_modify cutoff",
-                   partner[i][k], tag[i], comm->get_comm_cutoff(), update->ntimestep);
+        PlantCellCompat::error_one(
+            lmp, FLERR,
+            fmt::format(
+                "Fix plantcell/fn: partner atom {} of atom {} is not within the ghost cutoff "
+                "{:.6g} at step {}; use rebuild auto or a larger comm_modify cutoff",
+                partner[i][k], tag[i], comm->get_comm_cutoff(), update->ntimestep));
       j = domain->closest_image(i, j);
       const bool owned = j < nlocal;
       if (owned || newton_pair) {
@@ -384,14 +391,22 @@ void FixPlantCellFN::check_missed(bool warn)
 double FixPlantCellFN::compute_vector(int n)
 {
   switch (n) {
-    case 0: return (double) partner_builds;
-    case 1: return (double) active_builds;
-    case 2: return (double) missed_pairs;
-    case 3: return stats_max;
-    case 4: return stats_min;
-    case 5: return stats_average;
-    case 6: return stats_none;
-    default: return maxpartner;
+    case 0:
+      return (double) partner_builds;
+    case 1:
+      return (double) active_builds;
+    case 2:
+      return (double) missed_pairs;
+    case 3:
+      return stats_max;
+    case 4:
+      return stats_min;
+    case 5:
+      return stats_average;
+    case 6:
+      return stats_none;
+    default:
+      return maxpartner;
   }
 }
 
@@ -485,7 +500,8 @@ void FixPlantCellFN::unpack_restart(int nlocal, int nth)
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
   m++;
   npartner[nlocal] = (int) extra[nlocal][m++];
-  for (int k = 0; k < npartner[nlocal]; k++) partner[nlocal][k] = (tagint) ubuf(extra[nlocal][m++]).i;
+  for (int k = 0; k < npartner[nlocal]; k++)
+    partner[nlocal][k] = (tagint) ubuf(extra[nlocal][m++]).i;
   for (int d = 0; d < 3; d++) x_build[nlocal][d] = extra[nlocal][m++];
 }
 

@@ -124,12 +124,16 @@ void PairPlantCellSPH::settings(int narg, char **arg)
         error->all(FLERR, "Pair style plantcell/sph: thickness = {} must be > 0", thickness);
     } else if (key == "eos") {
       const std::string law = value("eos");
-      if (law == "linear") eos_kind = EOSKind::LINEAR;
-      else if (law == "tait") eos_kind = EOSKind::TAIT;
-      else error->all(FLERR, "Pair style plantcell/sph: unknown eos '{}' (linear or tait)", law);
+      if (law == "linear")
+        eos_kind = EOSKind::LINEAR;
+      else if (law == "tait")
+        eos_kind = EOSKind::TAIT;
+      else
+        error->all(FLERR, "Pair style plantcell/sph: unknown eos '{}' (linear or tait)", law);
     } else if (key == "gamma") {
       gamma = utils::numeric(FLERR, value("gamma"), false, lmp);
-      if (gamma <= 1.0) error->all(FLERR, "Pair style plantcell/sph: gamma = {} must be > 1", gamma);
+      if (gamma <= 1.0)
+        error->all(FLERR, "Pair style plantcell/sph: gamma = {} must be > 1", gamma);
     } else if (key == "background") {
       p_background = utils::numeric(FLERR, value("background"), false, lmp);
       if (p_background < 0.0)
@@ -137,16 +141,20 @@ void PairPlantCellSPH::settings(int narg, char **arg)
                    p_background);
     } else if (key == "dt_check") {
       const std::string flag = value("dt_check");
-      if (flag == "yes") dt_check = 1;
-      else if (flag == "no") dt_check = 0;
-      else error->all(FLERR, "Pair style plantcell/sph: dt_check '{}' must be yes or no", flag);
+      if (flag == "yes")
+        dt_check = 1;
+      else if (flag == "no")
+        dt_check = 0;
+      else
+        error->all(FLERR, "Pair style plantcell/sph: dt_check '{}' must be yes or no", flag);
     } else
       error->all(FLERR, "Pair style plantcell/sph: unknown keyword '{}'", key);
     iarg += 2;
   }
   if (h <= 0.0)
-    error->all(FLERR, "Pair style plantcell/sph: give the smoothing length (h H) or the kernel "
-                      "support (cutoff 2H)");
+    error->all(FLERR,
+               "Pair style plantcell/sph: give the smoothing length (h H) or the kernel "
+               "support (cutoff 2H)");
 }
 
 /* ----------------------------------------------------------------------
@@ -183,7 +191,8 @@ void PairPlantCellSPH::coeff(int narg, char **arg)
       setflag[i][j] = 1;
       count++;
     }
-  if (count == 0) error->all(FLERR, "Pair coeff plantcell/sph: no type pair in {} {}", arg[0], arg[1]);
+  if (count == 0)
+    error->all(FLERR, "Pair coeff plantcell/sph: no type pair in {} {}", arg[0], arg[1]);
 }
 
 /* ----------------------------------------------------------------------
@@ -214,7 +223,8 @@ void PairPlantCellSPH::apply_keywords(int i, int j, int narg, char **arg, bool d
     l.p1 = exponent(k++);
     l.p2 = exponent(k++);
     if (l.depth < 0.0 || l.r0 <= 0.0)
-      error->all(FLERR, "Pair coeff plantcell/sph: {} needs D >= 0 and r0 > 0 (got D = {}, r0 = {})",
+      error->all(FLERR,
+                 "Pair coeff plantcell/sph: {} needs D >= 0 and r0 > 0 (got D = {}, r0 = {})",
                  arg[iarg], l.depth, l.r0);
     if (l.cutoff < l.r0)
       error->all(FLERR, "Pair coeff plantcell/sph: {} cutoff rc = {} must be >= r0 = {}", arg[iarg],
@@ -272,7 +282,9 @@ void PairPlantCellSPH::read_parameter_file(const std::string &file,
   std::string text;
   if (comm->me == 0) {
     FILE *fp = utils::open_potential(file, lmp, nullptr);
-    if (!fp) error->one(FLERR, "Pair coeff plantcell/sph: cannot open parameter file {}", file);
+    if (!fp)
+      PlantCellCompat::error_one(
+          lmp, FLERR, fmt::format("Pair coeff plantcell/sph: cannot open parameter file {}", file));
     char buf[4096];
     size_t n;
     while ((n = fread(buf, 1, sizeof(buf), fp)) > 0) text.append(buf, n);
@@ -296,11 +308,15 @@ void PairPlantCellSPH::read_parameter_file(const std::string &file,
     if (words.empty()) continue;
     if (!have_units) {
       if (words.size() != 2 || words[0] != "units")
-        error->all(FLERR, "Pair coeff plantcell/sph: {} line {}: the first statement must be "
-                   "'units STYLE'", file, lineno);
+        error->all(FLERR,
+                   "Pair coeff plantcell/sph: {} line {}: the first statement must be "
+                   "'units STYLE'",
+                   file, lineno);
       if (words[1] != update->unit_style)
-        error->all(FLERR, "Pair coeff plantcell/sph: parameter file {} is in units {}, the run in "
-                   "units {}", file, words[1], update->unit_style);
+        error->all(FLERR,
+                   "Pair coeff plantcell/sph: parameter file {} is in units {}, the run in "
+                   "units {}",
+                   file, words[1], update->unit_style);
       have_units = true;
       continue;
     }
@@ -337,8 +353,10 @@ void PairPlantCellSPH::init_style()
   if (!atom->rho_flag || !atom->vest_flag)
     error->all(FLERR, "Pair style plantcell/sph requires atom_style sph (or hybrid ... sph)");
   if (force->ftm2v != 1.0)
-    error->all(FLERR, "Pair style plantcell/sph requires a unit style with ftm2v = 1 (lj, si, cgs, "
-                      "micro, nano) as fix sph does; this run has units {}", update->unit_style);
+    error->all(FLERR,
+               "Pair style plantcell/sph requires a unit style with ftm2v = 1 (lj, si, cgs, "
+               "micro, nano) as fix sph does; this run has units {}",
+               update->unit_style);
   inv_thickness = domain->dimension == 2 ? 1.0 / thickness : 1.0;
   // fixed neighbourhoods (fix plantcell/fn) replace LAMMPS's list: then no list is requested
   external_list = nullptr;
@@ -380,8 +398,10 @@ double PairPlantCellSPH::init_one(int i, int j)
 {
   for (int t : {i, j})
     if (types[t].role == NO_ROLE)
-      error->all(FLERR, "Pair plantcell/sph: atom type {} has no role: set it with "
-                 "'pair_coeff {} {} fluid|wall rho0 K'", t, t, t);
+      error->all(FLERR,
+                 "Pair plantcell/sph: atom type {} has no role: set it with "
+                 "'pair_coeff {} {} fluid|wall rho0 K'",
+                 t, t, t);
   const int ij = pair_index(i, j);
   if (!setflag[i][j]) {
     // Morris's pair viscosity for two fluids: harmonic mean; no contact law unless given
@@ -397,11 +417,15 @@ double PairPlantCellSPH::init_one(int i, int j)
   const bool fluid_wall = (ri == FLUID && rj == WALL) || (ri == WALL && rj == FLUID);
   const bool wall_wall = ri == WALL && rj == WALL;
   if (c.boundary.active() && !fluid_wall)
-    error->all(FLERR, "Pair coeff plantcell/sph: 'boundary' acts between fluid and wall types, "
-                      "not on type pair {} {}", i, j);
+    error->all(FLERR,
+               "Pair coeff plantcell/sph: 'boundary' acts between fluid and wall types, "
+               "not on type pair {} {}",
+               i, j);
   if ((c.contact.active() || c.adhesion.active()) && !wall_wall)
-    error->all(FLERR, "Pair coeff plantcell/sph: 'contact' and 'adhesion' act between wall types, "
-                      "not on type pair {} {}", i, j);
+    error->all(FLERR,
+               "Pair coeff plantcell/sph: 'contact' and 'adhesion' act between wall types, "
+               "not on type pair {} {}",
+               i, j);
 
   unsigned char same = wall_wall ? 0 : SPH;
   ContactLaw lsame = fluid_wall ? c.boundary : c.contact;
@@ -413,14 +437,17 @@ double PairPlantCellSPH::init_one(int i, int j)
       // bonded wall neighbours must be told apart (special bits) or left out of the list
       for (int level = 1; level <= 3; level++)
         if (force->special_lj[level] == 1.0 && force->special_coul[level] == 1.0)
-          error->all(FLERR, "Pair plantcell/sph: special_bonds lj/coul 1.0 (1-{} neighbours) hides "
+          error->all(FLERR,
+                     "Pair plantcell/sph: special_bonds lj/coul 1.0 (1-{} neighbours) hides "
                      "bonded wall pairs from the wall contact laws; use the default "
-                     "special_bonds lj/coul 0 0 0 or any weight other than 1", level + 1);
+                     "special_bonds lj/coul 0 0 0 or any weight other than 1",
+                     level + 1);
     }
   }
   if (c.alpha > 0.0 && (same & SPH)) any_artvisc = true;
-  const double c_mean = 0.5 * (std::sqrt(types[i].bulk_modulus / types[i].rho0) +
-                               std::sqrt(types[j].bulk_modulus / types[j].rho0));
+  const double c_mean = 0.5 *
+      (std::sqrt(types[i].bulk_modulus / types[i].rho0) +
+       std::sqrt(types[j].bulk_modulus / types[j].rho0));
   const int ji = pair_index(j, i);
   for (int k : {ij, ji}) {
     terms_same[k] = same;
@@ -469,8 +496,11 @@ void PairPlantCellSPH::update_pressure()
       continue;
     }
     if (!(rho[i] > 0.0))
-      error->one(FLERR, "Pair plantcell/sph: atom {} (type {}) has density {}: set the densities "
-                 "(e.g. 'set group all sph/rho RHO0')", atom->tag[i], t, rho[i]);
+      PlantCellCompat::error_one(
+          lmp, FLERR,
+          fmt::format("Pair plantcell/sph: atom {} (type {}) has density {}: set the densities "
+                      "(e.g. 'set group all sph/rho RHO0')",
+                      atom->tag[i], t, rho[i]));
     const double p = eos[t].pressure(rho[i]);
     atom_pressure[i] = p;
     p_over_rho2[i] = p / (rho[i] * rho[i]);
@@ -486,31 +516,40 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
   if (update->setupflag) PlantCellCompat::forward_comm(comm, this);
   update_pressure();
   const NeighList *l = external_list ? external_list : list;
-  with_kernel(kernel, h, domain->dimension, [&](const auto &w) { dispatch(w, l); });
+  with_kernel(kernel, h, domain->dimension, [&](const auto &w) {
+    dispatch(w, l);
+  });
   if (eflag) tally_elastic_energy(l);
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ---------------------------------------------------------------------- */
 
-template <class K>
-void PairPlantCellSPH::dispatch(const BoundKernel<K> &w, const NeighList *l)
+template <class K> void PairPlantCellSPH::dispatch(const BoundKernel<K> &w, const NeighList *l)
 {
   if (any_artvisc) {
     if (any_law) {
-      if (evflag) eval<K, true, true, true>(w, l);
-      else eval<K, true, true, false>(w, l);
+      if (evflag)
+        eval<K, true, true, true>(w, l);
+      else
+        eval<K, true, true, false>(w, l);
     } else {
-      if (evflag) eval<K, true, false, true>(w, l);
-      else eval<K, true, false, false>(w, l);
+      if (evflag)
+        eval<K, true, false, true>(w, l);
+      else
+        eval<K, true, false, false>(w, l);
     }
   } else {
     if (any_law) {
-      if (evflag) eval<K, false, true, true>(w, l);
-      else eval<K, false, true, false>(w, l);
+      if (evflag)
+        eval<K, false, true, true>(w, l);
+      else
+        eval<K, false, true, false>(w, l);
     } else {
-      if (evflag) eval<K, false, false, true>(w, l);
-      else eval<K, false, false, false>(w, l);
+      if (evflag)
+        eval<K, false, false, true>(w, l);
+      else
+        eval<K, false, false, false>(w, l);
     }
   }
 }
@@ -598,8 +637,8 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
         acts = true;
       }
       if (LAWS && (terms & LAW) && !special) {
-        const ContactLaw &law =
-            same ? law_same[itype * ntp1 + jtype] : law_other[itype * ntp1 + jtype];
+        const ContactLaw &law = same ? law_same[itype * ntp1 + jtype]
+                                     : law_other[itype * ntp1 + jtype];
         if (r < law.cutoff) {
           fpair += law.fpair(r);
           if (EVFLAG && eflag_either) evdwl = law.energy(r);
@@ -712,15 +751,17 @@ void PairPlantCellSPH::check_timestep()
       if (types[i].role == NO_ROLE || types[j].role == NO_ROLE) continue;
       if (terms_same[ij] & SPH) {
         alpha_max = MAX(alpha_max, coeffs[ij].alpha);
-        dt_viscous = MIN(dt_viscous, viscous_timestep_limit(h, MIN(types[i].rho0, types[j].rho0),
-                                                            coeffs[ij].viscosity));
+        dt_viscous =
+            MIN(dt_viscous,
+                viscous_timestep_limit(h, MIN(types[i].rho0, types[j].rho0), coeffs[ij].viscosity));
       }
       if (terms_same[ij] & LAW) k_max = MAX(k_max, law_same[ij].stiffness());
       if (terms_other[ij] & LAW) k_max = MAX(k_max, law_other[ij].stiffness());
     }
   const double dt_acoustic = acoustic_timestep_limit(h, c_max, alpha_max, v_max);
   // two particles of the smallest mass on one contact spring: reduced mass m/2
-  const double dt_contact = m_min > 0.0 ? spring_timestep_limit(k_max, 0.5 * m_min) : NO_TIMESTEP_LIMIT;
+  const double dt_contact = m_min > 0.0 ? spring_timestep_limit(k_max, 0.5 * m_min)
+                                        : NO_TIMESTEP_LIMIT;
 
   double dt_wall = NO_TIMESTEP_LIMIT, dt_bend = NO_TIMESTEP_LIMIT;
   std::vector<Bond *> bonds;
@@ -740,7 +781,9 @@ void PairPlantCellSPH::check_timestep()
 
   const double dt_min = MIN(MIN(MIN(dt_acoustic, dt_viscous), dt_contact), MIN(dt_wall, dt_bend));
   const double dt = update->dt;
-  auto fmt_limit = [](double t) { return t == NO_TIMESTEP_LIMIT ? std::string("none") : fmt::format("{:.4g}", t); };
+  auto fmt_limit = [](double t) {
+    return t == NO_TIMESTEP_LIMIT ? std::string("none") : fmt::format("{:.4g}", t);
+  };
   const std::string limits = fmt::format(
       "acoustic 0.25 h/(c_max (1 + 1.2 alpha) + v_max) = {} (c_max = {:.4g}, v_max = {:.4g}), "
       "viscous 0.125 h^2 rho0/mu = {}, contact laws {}, wall springs {}, bending {}",
@@ -751,12 +794,15 @@ void PairPlantCellSPH::check_timestep()
   printed_dt = dt;
   if (dt > dt_min) {
     if (dt_check)
-      error->all(FLERR, "Pair plantcell/sph: time step {} exceeds the stable limit {:.4g} ({}); "
+      error->all(FLERR,
+                 "Pair plantcell/sph: time step {} exceeds the stable limit {:.4g} ({}); "
                  "reduce the timestep, or override with pair_style plantcell/sph ... dt_check no",
                  dt, dt_min, limits);
     else if (comm->me == 0)
-      error->warning(FLERR, "Pair plantcell/sph: time step {} exceeds the stable limit {:.4g} "
-                     "(dt_check no)", dt, dt_min);
+      error->warning(FLERR,
+                     "Pair plantcell/sph: time step {} exceeds the stable limit {:.4g} "
+                     "(dt_check no)",
+                     dt, dt_min);
   }
 }
 
@@ -766,8 +812,8 @@ void PairPlantCellSPH::check_timestep()
 
 std::vector<double> PairPlantCellSPH::pack_parameters() const
 {
-  std::vector<double> buf = {(double) PARAMETER_FORMAT, h, (double) kernel, thickness,
-                             (double) eos_kind, gamma, p_background, (double) dt_check};
+  std::vector<double> buf = {(double) PARAMETER_FORMAT, h,     (double) kernel, thickness,
+                             (double) eos_kind,         gamma, p_background,    (double) dt_check};
   const int n = atom->ntypes;
   for (int i = 1; i <= n; i++) {
     buf.push_back(types[i].role);

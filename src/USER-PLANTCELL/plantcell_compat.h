@@ -17,11 +17,15 @@
 #include "comm.h"
 #include "compute.h"
 #include "domain.h"
+#include "error.h"
+#include "lammps.h"
 #include "neigh_request.h"
 #include "neighbor.h"
 #include "fix.h"
 #include "pair.h"
 
+#include <cstdio>
+#include <string>
 #include <type_traits>
 
 #define PLANTCELL_HAVE_ADD_REQUEST (PLANTCELL_LAMMPS_VERSION >= 20220324)
@@ -98,6 +102,25 @@ inline void minimum_image(LAMMPS_NS::Domain *domain, double &dx, double &dy, dou
   domain->minimum_image(FLERR, dx, dy, dz);
 #else
   domain->minimum_image(dx, dy, dz);
+#endif
+}
+
+// error->one with the message visible: LAMMPS 29 Sep 2021 built with exceptions (as the package
+// builds it) writes the message to the buffered screen and log and throws, and lmp's main() then
+// calls MPI_Abort without flushing them, so a piped or redirected run loses the message. Flushing
+// on the way out is harmless in every version.
+[[noreturn]] inline void error_one(LAMMPS_NS::LAMMPS *lmp, const std::string &file, int line,
+                                   const std::string &message)
+{
+  try {
+    lmp->error->one(file, line, message);
+  } catch (...) {
+    if (lmp->screen) fflush(lmp->screen);
+    if (lmp->logfile) fflush(lmp->logfile);
+    throw;
+  }
+#if defined(__GNUC__)
+  __builtin_unreachable();
 #endif
 }
 

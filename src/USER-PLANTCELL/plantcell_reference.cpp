@@ -11,6 +11,7 @@
 #include "error.h"
 #include "fix.h"
 #include "modify.h"
+#include "plantcell_compat.h"
 
 #include <climits>
 #include <cstring>
@@ -86,10 +87,12 @@ double *ReferenceStore::insert(int i, const tagint *keys)
     for (int n = 0; n < nkeys; n++) k[n] = (int) keys[n];
     return atom_values()[i] + e * nvalues;
   }
-  error->one(FLERR,
-             "{}: atom {} needs more than {} reference entries; the per-atom storage fix {} was "
-             "created for fewer bonds/angles per atom",
-             style, atom->tag[i], nentries, FIX_ID);
+  PlantCellCompat::error_one(
+      lmp, FLERR,
+      fmt::format(
+          "{}: atom {} needs more than {} reference entries; the per-atom storage fix {} was "
+          "created for fewer bonds/angles per atom",
+          style, atom->tag[i], nentries, FIX_ID));
   return nullptr;
 }
 
@@ -155,8 +158,10 @@ std::vector<AtomRecord> PlantCell::fetch_atoms(LAMMPS *lmp, const std::vector<ta
                   missing.data(), &context, 0);
   for (size_t r = 0; r < missing.size(); r++) {
     if (missing[r].found == 0.0)
-      lmp->error->one(FLERR, "{}: atom {} of a bond or angle does not exist (lost atom?)", style,
-                      (tagint) missing[r].tag);
+      PlantCellCompat::error_one(
+          lmp, FLERR,
+          fmt::format("{}: atom {} of a bond or angle does not exist (lost atom?)", style,
+                      (tagint) missing[r].tag));
     AtomRecord &a = out[where[r]];
     for (int d = 0; d < 3; d++) a.x[d] = missing[r].x[d];
     a.mass = missing[r].mass;
