@@ -13,8 +13,8 @@
              (interactions of each fluid particle: particles of its cell within 2h), with an
              occasional full neighbour list of radius 2h.
    Ring order = wall atom IDs: the wall particles of a cell carry consecutive IDs in ring order
-   (as plantcell/create makes them), the last one joined to the first. A warning says when the
-   bonds of a cell do not follow that order.
+   (as plantcell/create makes them), the last one joined to the first. An error says when the
+   bonds of a cell do not follow that order (a broken ring).
 ------------------------------------------------------------------------- */
 
 #include "compute_plantcell_cell.h"
@@ -68,12 +68,15 @@ enum { R_TMIN, R_MTMAX, R_NRING };
 
 ComputePlantCellCell::ComputePlantCellCell(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), h_keyword(0.0), h(0.0), fluid(nullptr), list(nullptr), ncells(0),
-    table(nullptr), warned_ring(false)
+    table(nullptr)
 {
   if (!atom->molecule_flag)
     error->all(FLERR,
                "Compute plantcell/cell needs molecule IDs (cell IDs): use atom_style "
                "hybrid angle sph or hybrid bond sph");
+  if (domain->dimension != 2)
+    error->all(FLERR, "Compute plantcell/cell: the wall polygon needs dimension 2 (found {})",
+               domain->dimension);
   const int ntypes = atom->ntypes;
   is_fluid.assign(ntypes + 1, 0);
   is_wall.assign(ntypes + 1, 0);
@@ -272,21 +275,15 @@ void ComputePlantCellCell::compute_array()
   MPI_Allreduce(MPI_IN_PLACE, ring.data(), (int) ring.size(), MPI_DOUBLE, MPI_MIN, world);
 
   // a ring numbered in ring order has nwall - 1 bonds between consecutive IDs (+ the closing one)
-  int misordered = 0;
-  for (int c = 0; c < ncells && !warned_ring; c++) {
+  for (int c = 0; c < ncells; c++) {
     const double *s = &sums[(size_t) S_NSUMS * c];
-    if (s[S_NBOND] > 0.0 && (s[S_NBOND] != s[S_NWALL] || s[S_NSTEP] < s[S_NWALL] - 1.0)) {
-      misordered = c + 1;
-      break;
-    }
-  }
-  if (misordered && !warned_ring) {
-    warned_ring = true;
-    if (comm->me == 0)
-      error->warning(FLERR,
-                     "Compute plantcell/cell: the wall bonds of cell {} do not form one "
-                     "ring in atom-ID order; its polygon metrics are not meaningful",
-                     misordered);
+    if (s[S_NBOND] > 0.0 && (s[S_NBOND] != s[S_NWALL] || s[S_NSTEP] < s[S_NWALL] - 1.0))
+      error->all(FLERR,
+                 "Compute plantcell/cell: the wall bonds of cell {} do not form one closed ring "
+                 "in atom-ID order ({} wall particles, {} bonds, {} of them between consecutive "
+                 "IDs); its polygon would be wrong: give each cell's wall particles consecutive "
+                 "IDs in ring order joined by one bond each (as plantcell/create does)",
+                 c + 1, s[S_NWALL], s[S_NBOND], s[S_NSTEP]);
   }
 
   // ---- pass 2: polygon sums over the edges k -> k+1 owned here

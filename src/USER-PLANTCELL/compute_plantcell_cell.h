@@ -49,7 +49,6 @@ class ComputePlantCellCell : public Compute {
   int ncells;
   std::vector<double> sums, ring, shape_sums, reach2, leaks;    // per-cell reduction buffers
   double **table;                                       // ncells x NCOLUMNS (array)
-  bool warned_ring;
 
   int count_cells();
   void grow(int);

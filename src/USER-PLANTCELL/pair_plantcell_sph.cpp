@@ -45,15 +45,21 @@ using namespace LAMMPS_NS;
 using namespace PlantCell;
 
 namespace {
-constexpr int PARAMETER_FORMAT = 1;    // version of the restart record
+constexpr int PARAMETER_FORMAT = 2;    // version of the restart record (1: without the guard)
+// default guard: density within [0.25, 2] rho0 (2 rho0: a pressure of K, far beyond any turgor;
+// the low bound leaves room for fix plantcell/drying, which lowers the density with the mass
+// before the cell shrinks: 0.48 rho0 seen at x = 0.2), speed below the sound speed at rho0
+// (weakly compressible SPH assumes Mach << 1)
+constexpr double GUARD_LO = 0.25, GUARD_HI = 2.0, GUARD_SPEED_AUTO = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
 
 PairPlantCellSPH::PairPlantCellSPH(LAMMPS *lmp) :
     Pair(lmp), h(0.0), kernel(KernelKind::CUBIC), thickness(100.0), eos_kind(EOSKind::LINEAR),
-    gamma(7.0), p_background(0.0), dt_check(1), any_artvisc(false), any_law(false),
-    inv_thickness(1.0), info_printed(false), printed_dt(-1.0), nmax(0), atom_pressure(nullptr),
+    gamma(7.0), p_background(0.0), dt_check(1), guard(1), guard_lo(GUARD_LO), guard_hi(GUARD_HI),
+    guard_speed(GUARD_SPEED_AUTO), any_artvisc(false), any_law(false),
+    inv_thickness(1.0), info_printed(false), printed_dt(-1.0), guard_speed_sq(0.0), nmax(0), atom_pressure(nullptr),
     p_over_rho2(nullptr), external_list(nullptr), ntypes_p1(0)
 {
   restartinfo = 1;
@@ -91,6 +97,7 @@ void PairPlantCellSPH::allocate()
 /* ----------------------------------------------------------------------
    pair_style plantcell/sph h H | cutoff RC  [kernel K] [thickness T] [eos linear|tait]
                             [gamma G] [background PB] [dt_check yes|no]
+                            [guard yes|no] [guard_density LO HI] [guard_speed V|auto]
 ------------------------------------------------------------------------- */
 
 void PairPlantCellSPH::settings(int narg, char **arg)
@@ -102,6 +109,10 @@ void PairPlantCellSPH::settings(int narg, char **arg)
   gamma = 7.0;
   p_background = 0.0;
   dt_check = 1;
+  guard = 1;
+  guard_lo = GUARD_LO;
+  guard_hi = GUARD_HI;
+  guard_speed = GUARD_SPEED_AUTO;
   info_printed = false;
   int iarg = 0;
   auto value = [&](const char *what) {
@@ -147,6 +158,35 @@ void PairPlantCellSPH::settings(int narg, char **arg)
         dt_check = 0;
       else
         error->all(FLERR, "Pair style plantcell/sph: dt_check '{}' must be yes or no", flag);
+    } else if (key == "guard") {
+      const std::string flag = value("guard");
+      if (flag == "yes")
+        guard = 1;
+      else if (flag == "no")
+        guard = 0;
+      else
+        error->all(FLERR, "Pair style plantcell/sph: guard '{}' must be yes or no", flag);
+    } else if (key == "guard_density") {
+      if (iarg + 3 > narg)
+        error->all(FLERR, "Pair style plantcell/sph: guard_density needs LO HI (fractions of rho0)");
+      guard_lo = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      guard_hi = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(guard_lo > 0.0 && guard_lo < 1.0 && guard_hi > 1.0))
+        error->all(FLERR,
+                   "Pair style plantcell/sph: guard_density {} {} must be 0 < LO < 1 < HI "
+                   "(fractions of rho0)",
+                   guard_lo, guard_hi);
+      iarg++;
+    } else if (key == "guard_speed") {
+      const std::string v = value("guard_speed");
+      if (v == "auto")
+        guard_speed = GUARD_SPEED_AUTO;
+      else {
+        guard_speed = utils::numeric(FLERR, v.c_str(), false, lmp);
+        if (guard_speed <= 0.0)
+          error->all(FLERR, "Pair style plantcell/sph: guard_speed = {} must be > 0 (or auto)",
+                     guard_speed);
+      }
     } else
       error->all(FLERR, "Pair style plantcell/sph: unknown keyword '{}'", key);
     iarg += 2;
@@ -371,6 +411,17 @@ void PairPlantCellSPH::init_style()
   for (int i = 1; i <= n; i++)
     if (types[i].role != NO_ROLE)
       eos[i] = EOS(eos_kind, types[i].rho0, types[i].bulk_modulus, p_background, gamma);
+  rho_lo.assign(n + 1, 0.0);
+  rho_hi.assign(n + 1, HUGE_VAL);
+  double c0_max = 0.0;
+  for (int i = 1; i <= n; i++)
+    if (types[i].role != NO_ROLE && guard) {
+      rho_lo[i] = guard_lo * types[i].rho0;
+      rho_hi[i] = guard_hi * types[i].rho0;
+      c0_max = MAX(c0_max, std::sqrt(eos[i].sound_speed_sq(types[i].rho0)));
+    }
+  const double vmax = guard_speed > 0.0 ? guard_speed : c0_max;
+  guard_speed_sq = guard ? vmax * vmax : HUGE_VAL;
   terms_same.assign((n + 1) * (n + 1), 0);
   terms_other.assign((n + 1) * (n + 1), 0);
   law_same.assign((n + 1) * (n + 1), ContactLaw());
@@ -386,6 +437,11 @@ void PairPlantCellSPH::init_style()
                    kernel_name(kernel), h, KERNEL_SUPPORT * h,
                    eos_kind == EOSKind::TAIT ? "Tait" : "linear", p_background, thickness,
                    domain->dimension == 2 ? "" : " (unused in 3-D)");
+    if (guard)
+      utils::logmesg(lmp,
+                     "Pair plantcell/sph guard: density in [{}, {}] rho0, speed <= {:.4g}, "
+                     "finite forces\n",
+                     guard_lo, guard_hi, vmax);
     info_printed = true;
   }
 }
@@ -488,19 +544,29 @@ void PairPlantCellSPH::update_pressure()
     memory->create(p_over_rho2, nmax, "plantcell/sph:p_over_rho2");
   }
   const double *rho = atom->rho;
+  const double *const *v = atom->v;
   const int *type = atom->type;
+  const int nlocal = atom->nlocal;
   for (int i = 0; i < nall; i++) {
     const int t = type[i];
     if (types[t].role == NO_ROLE) {
       atom_pressure[i] = p_over_rho2[i] = 0.0;
       continue;
     }
-    if (!(rho[i] > 0.0))
-      PlantCellCompat::error_one(
-          lmp, FLERR,
-          fmt::format("Pair plantcell/sph: atom {} (type {}) has density {}: set the densities "
-                      "(e.g. 'set group all sph/rho RHO0')",
-                      atom->tag[i], t, rho[i]));
+    if (i < nlocal) {
+      // checked by the owner of each atom; the comparisons are false for NaN, so NaN and a
+      // non-positive density stop the run also with guard no (bounds 0 and infinity); a
+      // density <= 0 at setup is the unset one
+      if (rho[i] <= 0.0 && update->setupflag)
+        PlantCellCompat::error_one(
+            lmp, FLERR,
+            fmt::format("Pair plantcell/sph: atom {} (type {}) has density {}: set the densities "
+                        "(e.g. 'set group all sph/rho RHO0')",
+                        atom->tag[i], t, rho[i]));
+      if (!(rho[i] > rho_lo[t] && rho[i] <= rho_hi[t])) guard_failure(i, "density");
+      const double vsq = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+      if (!(vsq <= guard_speed_sq)) guard_failure(i, "speed");
+    }
     const double p = eos[t].pressure(rho[i]);
     atom_pressure[i] = p;
     p_over_rho2[i] = p / (rho[i] * rho[i]);
@@ -519,8 +585,50 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
   with_kernel(kernel, h, domain->dimension, [&](const auto &w) {
     dispatch(w, l);
   });
+  if (guard) check_forces();
   if (eflag) tally_elastic_energy(l);
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   the blow-up guard's stop: step, atom, cell, the quantity and its bounds
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::guard_failure(int i, const std::string &quantity) const
+{
+  const int t = atom->type[i];
+  const double *vi = atom->v[i], *fi = atom->f[i];
+  std::string value, bounds;
+  if (quantity == "density") {
+    value = fmt::format("{}", atom->rho[i]);
+    bounds = fmt::format("[{}, {}] = guard_density {} {} x rho0 {}", rho_lo[t], rho_hi[t],
+                         guard_lo, guard_hi, types[t].rho0);
+  } else if (quantity == "speed") {
+    value = fmt::format("{} (v = {} {} {})", std::sqrt(vi[0] * vi[0] + vi[1] * vi[1] +
+                                                        vi[2] * vi[2]), vi[0], vi[1], vi[2]);
+    bounds = fmt::format("[0, {:.6g}] = guard_speed", std::sqrt(guard_speed_sq));
+  } else {
+    value = fmt::format("({} {} {})", fi[0], fi[1], fi[2]);
+    bounds = "finite";
+  }
+  PlantCellCompat::error_one(
+      lmp, FLERR,
+      fmt::format("Pair plantcell/sph: blow-up guard at step {}: atom {} (cell {}, type {}) has "
+                  "{} {} outside {}; the run is unstable: reduce the timestep, check the "
+                  "parameters against the printed time-step limits, or add damping "
+                  "(pair_style plantcell/sph ... guard no disables this check)",
+                  update->ntimestep, atom->tag[i], atom->molecule ? atom->molecule[i] : 0, t,
+                  quantity, value, bounds));
+}
+
+// the pair forces of the local atoms must be finite (NaN/inf from any term); other styles'
+// forces are caught a step later through the speed
+void PairPlantCellSPH::check_forces() const
+{
+  const double *const *f = atom->f;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++)
+    if (!std::isfinite(f[i][0] + f[i][1] + f[i][2])) guard_failure(i, "force");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -812,8 +920,18 @@ void PairPlantCellSPH::check_timestep()
 
 std::vector<double> PairPlantCellSPH::pack_parameters() const
 {
-  std::vector<double> buf = {(double) PARAMETER_FORMAT, h,     (double) kernel, thickness,
-                             (double) eos_kind,         gamma, p_background,    (double) dt_check};
+  std::vector<double> buf = {(double) PARAMETER_FORMAT,
+                             h,
+                             (double) kernel,
+                             thickness,
+                             (double) eos_kind,
+                             gamma,
+                             p_background,
+                             (double) dt_check,
+                             (double) guard,
+                             guard_lo,
+                             guard_hi,
+                             guard_speed};
   const int n = atom->ntypes;
   for (int i = 1; i <= n; i++) {
     buf.push_back(types[i].role);
@@ -835,8 +953,9 @@ std::vector<double> PairPlantCellSPH::pack_parameters() const
 void PairPlantCellSPH::unpack_parameters(const std::vector<double> &buf)
 {
   size_t k = 0;
-  if ((int) buf[k++] != PARAMETER_FORMAT)
-    error->all(FLERR, "Pair plantcell/sph: restart record format {} is not {}", buf[0],
+  const int format = (int) buf[k++];
+  if (format != PARAMETER_FORMAT && format != 1)
+    error->all(FLERR, "Pair plantcell/sph: restart record format {} is not 1 or {}", buf[0],
                PARAMETER_FORMAT);
   h = buf[k++];
   kernel = (KernelKind) (int) buf[k++];
@@ -845,6 +964,16 @@ void PairPlantCellSPH::unpack_parameters(const std::vector<double> &buf)
   gamma = buf[k++];
   p_background = buf[k++];
   dt_check = (int) buf[k++];
+  guard = 1;
+  guard_lo = GUARD_LO;
+  guard_hi = GUARD_HI;
+  guard_speed = GUARD_SPEED_AUTO;
+  if (format >= 2) {
+    guard = (int) buf[k++];
+    guard_lo = buf[k++];
+    guard_hi = buf[k++];
+    guard_speed = buf[k++];
+  }
   if (!allocated) allocate();
   const int n = atom->ntypes;
   for (int i = 1; i <= n; i++) {

@@ -67,6 +67,10 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   PlantCell::EOSKind eos_kind;
   double gamma, p_background;
   int dt_check;
+  // blow-up guard: every step each local atom's density must lie in [lo, hi] rho0 of its type,
+  // its speed below guard_speed (<= 0: the largest sound speed at rho0) and its force be finite
+  int guard;
+  double guard_lo, guard_hi, guard_speed;
 
   // coefficients, index type (1..ntypes) or pair_index(i, j)
   std::vector<TypeProps> types;
@@ -82,6 +86,8 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   double inv_thickness;
   bool info_printed;
   double printed_dt;
+  std::vector<double> rho_lo, rho_hi;    // per type: the guard's density bounds
+  double guard_speed_sq;
 
   // per-atom, local + ghost
   int nmax;
@@ -95,6 +101,8 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   void apply_keywords(int i, int j, int narg, char **arg, bool diagonal);
   void read_parameter_file(const std::string &file, const std::vector<std::string> &names);
   void update_pressure();
+  [[noreturn]] void guard_failure(int i, const std::string &quantity) const;
+  void check_forces() const;
   void tally_elastic_energy(const class NeighList *l);
   void check_timestep();
   std::vector<double> pack_parameters() const;
