@@ -4,6 +4,7 @@
 #   physics  LAMMPS runs through the library interface that assert physics
 #   mpi      the same programs under mpirun -np 2 (1 and 2 ranks must agree)
 #   slow     long physics runs (skipped by the quick subset: ctest -LE slow)
+#   mpi3     the mpi programs of PLANTCELL_NP3_TESTS under mpirun -np 3 (also labelled mpi)
 # tests/mpi/*.cpp also run serially, so every MPI comparison has its 1-rank reference.
 find_package(GTest QUIET)
 if(NOT GTest_FOUND OR NOT TARGET GTest::gmock)
@@ -26,6 +27,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(plantcell_testlib PUBLIC Eigen3::Eigen)
 
 set(PLANTCELL_MPIRUN ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 2)
+# the mpi programs that also run on 3 ranks (an odd split of the cells; label mpi3)
+set(PLANTCELL_NP3_TESTS test_pair_plantcell_sph_mpi test_fix_drying_mpi)
 
 foreach(label unit physics mpi slow)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/test_*.cpp)
@@ -39,6 +42,13 @@ foreach(label unit physics mpi slow)
       add_test(NAME mpi:${name}:np2 COMMAND ${PLANTCELL_MPIRUN} $<TARGET_FILE:${name}>
                WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
       set_tests_properties(mpi:${name}:np2 PROPERTIES LABELS mpi PROCESSORS 2)
+      if(name IN_LIST PLANTCELL_NP3_TESTS)
+        add_test(NAME mpi:${name}:np3
+                 COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 3
+                         $<TARGET_FILE:${name}>
+                 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+        set_tests_properties(mpi:${name}:np3 PROPERTIES LABELS "mpi;mpi3" PROCESSORS 3)
+      endif()
     endif()
   endforeach()
 endforeach()
