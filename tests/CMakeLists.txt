@@ -28,7 +28,7 @@ target_link_libraries(plantcell_testlib PUBLIC Eigen3::Eigen)
 
 set(PLANTCELL_MPIRUN ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 2)
 # the mpi programs that also run on 3 ranks (an odd split of the cells; label mpi3)
-set(PLANTCELL_NP3_TESTS test_pair_plantcell_sph_mpi test_fix_drying_mpi)
+set(PLANTCELL_NP3_TESTS test_pair_plantcell_sph_mpi test_fix_drying_mpi test_forces_step0_mpi)
 
 foreach(label unit physics mpi slow)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/test_*.cpp)

@@ -1,5 +1,5 @@
-// The turgid single cell of examples/singlecell (96 wall + 656 fluid particles, units micro) as a
-// test deck; `neighbor_setup` chooses the neighbour mode.
+// The turgid single cell of examples/singlecell (96 wall + 656 fluid particles, units micro) and
+// other scenes with the same physics as test decks; `neighbor_setup` chooses the neighbour mode.
 #ifndef PLANTCELL_SINGLECELL_DECK_H
 #define PLANTCELL_SINGLECELL_DECK_H
 
@@ -7,17 +7,21 @@
 
 namespace PlantCellTest {
 
-inline std::string singlecell_deck(const std::string &neighbor_setup)
+// any scene of plantcell/create with real cells ("single", "cluster", "tissue 4 2 ...") in a box of
+// half-width `half_box` (um)
+inline std::string scene_deck(const std::string &scene, double half_box,
+                              const std::string &neighbor_setup)
 {
+  const std::string box = std::to_string(half_box);
   return std::string(R"(units micro
 dimension 2
 atom_style hybrid angle sph
 boundary p p p
-region box block -120 120 -120 120 -0.5 0.5 units box
+region box block -)") + box + " " + box + " -" + box + " " + box + R"( -0.5 0.5 units box
 create_box 2 box bond/types 1 angle/types 1
-plantcell/create single fluid_type 1 wall_type 2 density 1.00984 thickness 100.0
+plantcell/create )" + scene + R"( fluid_type 1 wall_type 2 density 1.00984 thickness 100.0
 pair_style plantcell/sph h 6.563 thickness 100.0
-pair_coeff * * file )") +
+pair_coeff * * file )" +
       PLANTCELL_SOURCE_DIR + R"(/potentials/apple.plantcell protoplasm wall
 bond_style plantcell/wall
 bond_coeff 1 modulus 1.85e5 6.0 100.0 rest geometry prestretch 1.01377
@@ -28,6 +32,11 @@ timestep 0.002
 fix integrate all sph
 fix plane all enforce2d
 )" + neighbor_setup + "\n";
+}
+
+inline std::string singlecell_deck(const std::string &neighbor_setup)
+{
+  return scene_deck("single", 120.0, neighbor_setup);
 }
 
 }    // namespace PlantCellTest
