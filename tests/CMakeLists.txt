@@ -59,3 +59,20 @@ foreach(suite trixie sid)
   add_test(NAME compat:lammps-${suite} COMMAND ${CMAKE_SOURCE_DIR}/tools/check-lammps-api.sh --debian ${suite})
   set_tests_properties(compat:lammps-${suite} PROPERTIES LABELS compat SKIP_RETURN_CODE 77)
 endforeach()
+
+# memcheck of package code on the small scenes (label slow): invalid reads/writes and leaks are
+# errors; tests/valgrind.supp suppresses only leaks of Open MPI, the dynamic loader and LAMMPS
+# 2021's command objects that leak when a command throws
+find_program(VALGRIND_EXECUTABLE valgrind)
+if(VALGRIND_EXECUTABLE)
+  foreach(name test_fn_pair test_scene_cell test_fix_drying test_wall test_fn_lists)
+    add_test(NAME slow:valgrind:${name}
+             COMMAND ${VALGRIND_EXECUTABLE} --error-exitcode=9 --leak-check=full
+                     --show-leak-kinds=definite --errors-for-leak-kinds=definite
+                     --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/valgrind.supp $<TARGET_FILE:${name}>
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(slow:valgrind:${name} PROPERTIES LABELS slow)
+  endforeach()
+else()
+  message(STATUS "valgrind not found: the memcheck tests are not registered (Debian package valgrind)")
+endif()

@@ -15,6 +15,7 @@ declare -A need=(
   [libgtest-dev]=/usr/include/gtest/gtest.h
   [libgmock-dev]=/usr/include/gmock/gmock.h
   [ccache]=/usr/bin/ccache
+  [valgrind]=/usr/bin/valgrind
   [python3]=/usr/bin/python3
   [python3-matplotlib]=/usr/lib/python3/dist-packages/matplotlib/__init__.py
 )
