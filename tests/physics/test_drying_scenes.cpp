@@ -1,0 +1,99 @@
+// The drying examples (examples/drying/in.drying_sevencell, in.drying_unitcell) through two short
+// stages (1.0, 0.8; 2 increments, 800- and 2000-step caps): the scenes build and run with their calibrated
+// laws, the fluid mass follows the law exactly, nothing leaks or clumps, the cells shrink. And
+// examples/common/in.consistent_density with the Wendland kernel: the fluid starts with a density
+// proportional to the Wendland summation density (the pair style's kernel), not the cubic one.
+#include "plantcell_drying.h"
+#include "plantcell_test.h"
+
+#include <cmath>
+
+using namespace PlantCellTest;
+
+namespace {
+enum { STAGE = 1, X, AREA, DIAM, PERIM, ROUND, ELONG, COMPACT, TURGOR, DENSITY, CONSIST, LEAKS,
+       DMIN, NEIGH, MASS };
+const std::string source = PLANTCELL_SOURCE_DIR;
+
+std::string short_schedule(const std::string &scene, int max_steps)
+{
+  return "variable potentials index " + source + "/potentials/apple.plantcell\n"
+         "variable common index " + source + "/examples/common\n"
+         "variable max_steps index " + std::to_string(max_steps) + "\nvariable ramp index 2\n"
+         "variable schedule index \"1.0 0.8\"\n"
+         "include " + source + "/examples/drying/in.drying_" + scene + "\n";
+}
+}    // namespace
+
+class DryingScenes : public LammpsTest {
+ protected:
+  double row(int stage, int column)
+  {
+    return evaluate("f_dry[" + std::to_string(stage) + "][" + std::to_string(column) + "]");
+  }
+  void expect_sound_stage(double solids, double dmin_floor)
+  {
+    EXPECT_EQ(row(2, X), 0.8);
+    EXPECT_NEAR(row(2, MASS), PlantCell::mass_ratio(0.8, solids), 1e-12);
+    EXPECT_EQ(row(1, LEAKS), 0.0);
+    EXPECT_EQ(row(2, LEAKS), 0.0);
+    EXPECT_GT(row(2, DMIN), dmin_floor);    // no tensile clumping
+    // the cells shrink, by about the mass (incompressible fluid, plane strain)
+    EXPECT_LT(row(2, AREA), 0.97);
+    EXPECT_GT(row(2, AREA), PlantCell::mass_ratio(0.8, solids) - 0.02);
+    EXPECT_NEAR(row(2, DIAM), std::sqrt(row(2, AREA)), 1e-6);    // equivalent diameter
+  }
+};
+
+TEST_F(DryingScenes, SevenCellsDryWithTheirCalibratedLaws)
+{
+  command(short_schedule("sevencell", 800));
+  EXPECT_EQ(evaluate("count(all)"), 5264.0);
+  EXPECT_EQ(evaluate("v_solids"), 0.52);
+  expect_sound_stage(0.52, 0.5);
+}
+
+TEST_F(DryingScenes, UnitCellDriesWithFixedNeighbourhoods)
+{
+  command(short_schedule("unitcell", 2000));
+  EXPECT_EQ(evaluate("count(all)"), 1980.0);
+  EXPECT_EQ(evaluate("v_solids"), 0.53);
+  EXPECT_NE(lmp->modify->find_fix("fn"), -1);    // FN-SPH neighbour mode by default
+  // the heavier unit-cell particles are less damped: 2000 steps after a 2-increment ramp the
+  // fluid still oscillates (dmin 0.25 there; 0.71 or more at the ends of the example's stages)
+  expect_sound_stage(0.53, 0.1);
+}
+
+TEST_F(DryingScenes, ConsistentDensityUsesThePairKernel)
+{
+  command("units micro\ndimension 2\natom_style hybrid angle sph\nboundary p p p\n"
+          "region box block -120 120 -120 120 -0.5 0.5 units box\n"
+          "create_box 2 box bond/types 1 angle/types 1\n"
+          "variable fluid_type equal 1\nvariable h equal 6.563\nvariable T equal 100.0\n"
+          "variable rho_t equal 1.01\nvariable kernel index wendland\n"
+          "plantcell/create single fluid_type 1 wall_type 2 density ${rho_t} thickness ${T}\n"
+          "pair_style plantcell/sph h ${h} kernel ${kernel} thickness ${T}\n"
+          "pair_coeff * * file " + source + "/potentials/apple.plantcell protoplasm wall\n"
+          "bond_style zero\nbond_coeff *\nangle_style zero\nangle_coeff *\n"
+          "special_bonds lj/coul 0.0 0.0 0.0\nneighbor 1.0 bin\ntimestep 0.002\n"
+          "include " + source + "/examples/common/in.consistent_density\n"
+          "compute wend all plantcell/rhosum/atom ${h} kernel wendland thickness ${T}\n"
+          "compute cubic all plantcell/rhosum/atom ${h} kernel cubic thickness ${T}\n"
+          "run 0 post no");
+  const auto rho = peratom_by_tag("rho");
+  const auto wend = peratom_by_tag("c_wend");
+  const auto cubic = peratom_by_tag("c_cubic");
+  // fluid atoms are IDs 97-752: rho / S_wendland is one constant, rho / S_cubic is not
+  const double ratio = rho.at(97) / wend.at(97);
+  double spread_wend = 0.0, spread_cubic = 0.0;
+  const double ratio_cubic = rho.at(97) / cubic.at(97);
+  for (long id = 97; id <= 752; id++) {
+    spread_wend = std::fmax(spread_wend, std::fabs(rho.at(id) / wend.at(id) / ratio - 1.0));
+    spread_cubic = std::fmax(spread_cubic, std::fabs(rho.at(id) / cubic.at(id) / ratio_cubic - 1.0));
+  }
+  EXPECT_LT(spread_wend, 1e-12);
+  EXPECT_GT(spread_cubic, 1e-3);
+  double mean = 0.0;
+  for (long id = 97; id <= 752; id++) mean += rho.at(id);
+  EXPECT_NEAR(mean / 656, 1.01, 1e-12);
+}
