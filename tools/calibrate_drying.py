@@ -19,8 +19,16 @@ sqrt(4A/pi), so D/D0 = sqrt(A/A0); the seed's D (a Feret diameter) equals sqrt(A
 x = 0.4 but not at 0.2 (0.8301 against sqrt(0.6091) = 0.7805), so both are within 5 % there only
 for A/A0 in [0.622, 0.640].
 
-Results (how the example defaults were found) are documented in doc/src/fix_plantcell_drying.rst
-("Calibration") and doc/src/Validation_plantcell.rst.
+Results (14 Dec 2026; how the example defaults were found; tables in
+doc/src/fix_plantcell_drying.rst "Calibration" and doc/src/Validation_plantcell.rst):
+  singlecell  --var solids 0.50 0.58 --var contraction 0.12 0.16: rms (A, P, R) 2.7 % at the
+              chosen s 0.50, c 0.16 (largest error 5.3 %, R/R0 at 0.2)
+  sevencell   --var solids 0.52 --var contraction 0.16 0.14: largest error 4.64 % at the chosen
+              s 0.52, c 0.16 (A/A0 at 0.2; c 0.14: 5.77 %); --var adhesion 0.0 2.0e6: 4.66 %,
+              4.64 % (no effect: the cells shrink apart)
+  unitcell    --var solids 0.52 0.53 --var contraction 0.15 0.16 --var t_bend 6.0 4.0: largest
+              error 1.51 % at the chosen s 0.53, c 0.15, t_bend 4 um (2.29 % with the seven-cell
+              laws)
 
 Usage: tools/calibrate_drying.py [--scene sevencell] [--var NAME V1 V2 ...]... [--max-steps N]
   e.g. tools/calibrate_drying.py --scene sevencell --var solids 0.5 0.52 --var contraction 0.16
