@@ -50,7 +50,7 @@ TEST_F(DryingScenes, SevenCellsDryWithTheirCalibratedLaws)
   command(short_schedule("sevencell", 800));
   EXPECT_EQ(evaluate("count(all)"), 5264.0);
   EXPECT_EQ(evaluate("v_solids"), 0.52);
-  expect_sound_stage(0.52, 0.5);
+  expect_sound_stage(0.52, 0.3);    // measured 0.54 (1 and 2 ranks)
 }
 
 TEST_F(DryingScenes, UnitCellDriesWithFixedNeighbourhoods)
