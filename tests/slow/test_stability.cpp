@@ -24,10 +24,11 @@ struct Case {
   double diameter = 163.5;    // um
   double perturb = 0.0;       // um, random displacement of every fluid particle
   // the fraction of the printed limit the case runs at: 0.95, except where the acoustic limit
-  // binds: fix sph's half-step density anti-damps the acoustic modes, and 0.25 h/c is unsafe
-  // (bulk x100, 20000 steps: 0.95, 0.6, 0.4, 0.32 of it grow; 0.25 of it = 0.0625 h/c stays
-  // bounded over 60000 steps)
+  // binds under fix sph: its half-step density anti-damps the acoustic modes, and 0.25 h/c is
+  // unsafe (bulk x100, 20000 steps: 0.95, 0.6, 0.4, 0.32 of it grow; 0.25 of it = 0.0625 h/c
+  // stays bounded over 60000 steps); fix plantcell/integrate runs the same case at 0.95
   double fraction = 0.95;
+  const char *integrator = "sph";    // or plantcell/integrate (density predicted to the full step)
 };
 
 // the single cell of examples/singlecell with factors on its parameters; fluid spacing, h and the
@@ -54,7 +55,7 @@ std::string deck(const Case &c)
       "modulus " + f(E) + " " + f(t) + " " + f(T) + " rest geometry prestretch " + f(prestretch) +
       "\nangle_style plantcell/bend\nangle_coeff 1 modulus " + f(E * c.bend) + " " + f(t) + " " +
       f(T) + " rest geometry\nspecial_bonds lj/coul 0.0 0.0 0.0\nneighbor " + f(0.2 * h) +
-      " bin\nneigh_modify every 1 delay 0 check yes\nfix integrate all sph\n"
+      " bin\nneigh_modify every 1 delay 0 check yes\nfix integrate all " + c.integrator + "\n"
       "fix plane all enforce2d\ngroup fluid type 1\n";
   if (c.perturb > 0.0)
     d += "displace_atoms fluid random " + f(c.perturb) + " " + f(c.perturb) + " 0 2026 units box\n";
@@ -122,6 +123,11 @@ INSTANTIATE_TEST_SUITE_P(
                       with(make("wall_x100"), &Case::wall, 100.0),
                       with(make("bend_x100"), &Case::bend, 100.0),
                       with(with(make("bulk_x100"), &Case::bulk, 100.0), &Case::fraction, 0.25),
+                      [] {
+                        Case c = with(make("bulk_x100_integrate"), &Case::bulk, 100.0);
+                        c.integrator = "plantcell/integrate";
+                        return c;
+                      }(),
                       with(make("turgor_x5"), &Case::turgor, 5.0),
                       with(make("visc_x100"), &Case::viscosity, 100.0),
                       with(make("visc_x0.01"), &Case::viscosity, 0.01),

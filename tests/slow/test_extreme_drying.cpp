@@ -1,0 +1,35 @@
+// Extreme drying: the calibrated single cell (examples/drying/in.drying_singlecell) through
+// x = 1.0 ... 0.2, 0.1, 0.05 runs to the end with zero leaks, no tensile clumping, the mass law
+// exact, and wrinkling walls (roundness falls).
+#include "plantcell_test.h"
+
+#include "fix_plantcell_drying.h"
+
+#include <cmath>
+
+using namespace PlantCellTest;
+using LAMMPS_NS::FixPlantCellDrying;
+
+class ExtremeDrying : public LammpsTest {};
+
+TEST_F(ExtremeDrying, SingleCellToFivePercentMoisture)
+{
+  const std::string source = PLANTCELL_SOURCE_DIR;
+  command("variable potentials index " + source + "/potentials/apple.plantcell\n"
+          "variable common index " + source + "/examples/common\n"
+          "variable schedule index \"1.0 0.8 0.6 0.4 0.2 0.1 0.05\"\nvariable nrun index 200000\n"
+          "include " + source + "/examples/drying/in.drying_singlecell");
+  auto *fix = lmp->modify->fix[lmp->modify->find_fix("dry")];
+  auto row = [&](int stage, int column) { return fix->compute_array(stage, column); };
+  for (int stage = 0; stage < 7; stage++) {
+    SCOPED_TRACE("stage " + std::to_string(stage));
+    EXPECT_EQ(row(stage, FixPlantCellDrying::LEAKS), 0.0);
+    EXPECT_GT(row(stage, FixPlantCellDrying::MIN_DISTANCE), 0.4);    // no clumping
+    const double x = row(stage, FixPlantCellDrying::MOISTURE);
+    EXPECT_NEAR(row(stage, FixPlantCellDrying::MASS_RATIO), 0.5 + 0.5 * x, 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(row(6, FixPlantCellDrying::MOISTURE), 0.05);
+  EXPECT_LT(row(6, FixPlantCellDrying::AREA_RATIO), row(4, FixPlantCellDrying::AREA_RATIO));
+  // slack walls wrinkle (measured R/R0 0.786 at x = 0.05; a round ring stays at 1)
+  EXPECT_LT(row(6, FixPlantCellDrying::ROUNDNESS_RATIO), 0.85);
+}
