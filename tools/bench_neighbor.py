@@ -28,10 +28,14 @@ def run(lmp, scene, mode, steps, nprocs):
     if out.returncode != 0:
         sys.exit(f"{scene}/{mode} failed:\n{out.stdout[-3000:]}\n{out.stderr[-2000:]}")
     text = out.stdout
-    loop = re.search(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)
+    # the main run is the last one with steps (inputs may do a "run 0" first)
+    loops = [m for m in re.finditer(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps "
+                                    r"with (\d+) atoms", text) if int(m.group(3)) > 0]
+    loop = loops[-1]
+    text_of_run = text[loop.start():]
     parts = {}
     for name in ["Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other"]:
-        m = re.search(r"^%s\s+\|\s+([0-9.eE+-]+)" % name, text, re.M)
+        m = re.search(r"^%s\s+\|\s+([0-9.eE+-]+)" % name, text_of_run, re.M)
         parts[name] = float(m.group(1)) if m else 0.0
     # the last thermo line: step and the cell metrics
     rows = [l.split() for l in text.splitlines() if re.match(r"^\s+\d+\s", l)]
