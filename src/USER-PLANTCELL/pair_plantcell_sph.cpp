@@ -51,15 +51,15 @@ constexpr int PARAMETER_FORMAT = 2;    // version of the restart record (1: with
 // before the cell shrinks: 0.48 rho0 seen at x = 0.2), speed below the sound speed at rho0
 // (weakly compressible SPH assumes Mach << 1)
 constexpr double GUARD_LO = 0.25, GUARD_HI = 2.0, GUARD_SPEED_AUTO = 0.0;
-}
+}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairPlantCellSPH::PairPlantCellSPH(LAMMPS *lmp) :
     Pair(lmp), h(0.0), kernel(KernelKind::CUBIC), thickness(100.0), eos_kind(EOSKind::LINEAR),
     gamma(7.0), p_background(0.0), dt_check(1), guard(1), guard_lo(GUARD_LO), guard_hi(GUARD_HI),
-    guard_speed(GUARD_SPEED_AUTO), any_artvisc(false), any_law(false),
-    inv_thickness(1.0), info_printed(false), printed_dt(-1.0), guard_speed_sq(0.0), nmax(0), atom_pressure(nullptr),
+    guard_speed(GUARD_SPEED_AUTO), any_artvisc(false), any_law(false), inv_thickness(1.0),
+    info_printed(false), printed_dt(-1.0), guard_speed_sq(0.0), nmax(0), atom_pressure(nullptr),
     p_over_rho2(nullptr), external_list(nullptr), ntypes_p1(0)
 {
   restartinfo = 1;
@@ -168,7 +168,8 @@ void PairPlantCellSPH::settings(int narg, char **arg)
         error->all(FLERR, "Pair style plantcell/sph: guard '{}' must be yes or no", flag);
     } else if (key == "guard_density") {
       if (iarg + 3 > narg)
-        error->all(FLERR, "Pair style plantcell/sph: guard_density needs LO HI (fractions of rho0)");
+        error->all(FLERR,
+                   "Pair style plantcell/sph: guard_density needs LO HI (fractions of rho0)");
       guard_lo = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       guard_hi = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
       if (!(guard_lo > 0.0 && guard_lo < 1.0 && guard_hi > 1.0))
@@ -601,11 +602,12 @@ void PairPlantCellSPH::guard_failure(int i, const std::string &quantity) const
   std::string value, bounds;
   if (quantity == "density") {
     value = fmt::format("{}", atom->rho[i]);
-    bounds = fmt::format("[{}, {}] = guard_density {} {} x rho0 {}", rho_lo[t], rho_hi[t],
-                         guard_lo, guard_hi, types[t].rho0);
+    bounds = fmt::format("[{}, {}] = guard_density {} {} x rho0 {}", rho_lo[t], rho_hi[t], guard_lo,
+                         guard_hi, types[t].rho0);
   } else if (quantity == "speed") {
-    value = fmt::format("{} (v = {} {} {})", std::sqrt(vi[0] * vi[0] + vi[1] * vi[1] +
-                                                        vi[2] * vi[2]), vi[0], vi[1], vi[2]);
+    value =
+        fmt::format("{} (v = {} {} {})", std::sqrt(vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]),
+                    vi[0], vi[1], vi[2]);
     bounds = fmt::format("[0, {:.6g}] = guard_speed", std::sqrt(guard_speed_sq));
   } else {
     value = fmt::format("({} {} {})", fi[0], fi[1], fi[2]);
@@ -866,7 +868,12 @@ void PairPlantCellSPH::check_timestep()
       if (terms_same[ij] & LAW) k_max = MAX(k_max, law_same[ij].stiffness());
       if (terms_other[ij] & LAW) k_max = MAX(k_max, law_other[ij].stiffness());
     }
-  const double dt_acoustic = acoustic_timestep_limit(h, c_max, alpha_max, v_max);
+  // LAMMPS's fix sph needs a smaller acoustic step than the second-order fix plantcell/integrate
+  bool fix_sph = false;
+  for (int ifix = 0; ifix < modify->nfix; ifix++)
+    if (strcmp(modify->fix[ifix]->style, "sph") == 0) fix_sph = true;
+  const double courant = fix_sph ? COURANT_FIX_SPH : COURANT_SECOND_ORDER;
+  const double dt_acoustic = acoustic_timestep_limit(h, c_max, alpha_max, v_max, courant);
   // two particles of the smallest mass on one contact spring: reduced mass m/2
   const double dt_contact = m_min > 0.0 ? spring_timestep_limit(k_max, 0.5 * m_min)
                                         : NO_TIMESTEP_LIMIT;
@@ -893,10 +900,10 @@ void PairPlantCellSPH::check_timestep()
     return t == NO_TIMESTEP_LIMIT ? std::string("none") : fmt::format("{:.4g}", t);
   };
   const std::string limits = fmt::format(
-      "acoustic 0.25 h/(c_max (1 + 1.2 alpha) + v_max) = {} (c_max = {:.4g}, v_max = {:.4g}), "
+      "acoustic {} h/(c_max (1 + 1.2 alpha) + v_max) = {} ({}; c_max = {:.4g}, v_max = {:.4g}), "
       "viscous 0.125 h^2 rho0/mu = {}, contact laws {}, wall springs {}, bending {}",
-      fmt_limit(dt_acoustic), c_max, v_max, fmt_limit(dt_viscous), fmt_limit(dt_contact),
-      fmt_limit(dt_wall), fmt_limit(dt_bend));
+      courant, fmt_limit(dt_acoustic), fix_sph ? "fix sph" : "second-order integrator", c_max,
+      v_max, fmt_limit(dt_viscous), fmt_limit(dt_contact), fmt_limit(dt_wall), fmt_limit(dt_bend));
   if (comm->me == 0 && dt != printed_dt)
     utils::logmesg(lmp, "Pair plantcell/sph time-step limits: {}; dt = {}\n", limits, dt);
   printed_dt = dt;

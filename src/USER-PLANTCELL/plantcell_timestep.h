@@ -1,7 +1,11 @@
 /* -*- c++ -*- ----------------------------------------------------------
    USER-PLANTCELL: stable explicit time steps of the model's parts (DESIGN section 2).
-     acoustic CFL   dt <= 0.25 h / (c_max (1 + 1.2 alpha) + v_max)    (Monaghan 1992, with the
+     acoustic CFL   dt <= C h / (c_max (1 + 1.2 alpha) + v_max)       (Monaghan 1992, with the
                                                                        artificial viscosity alpha)
+                    C = 0.25 with fix plantcell/integrate; C = 0.0625 with LAMMPS's fix sph, whose
+                    half-step density anti-damps the acoustic modes (measured, bulk modulus x 100:
+                    0.95, 0.6, 0.4 and 0.32 of 0.25 h/c grow, 0.25 of it stays bounded; see
+                    doc/src/Howto_plantcell_stability.rst)
      viscous        dt <= 0.125 h^2 rho0 / mu                          (Morris et al. 1997)
      spring         dt <= 0.2 * 2 / omega,  omega = sqrt(k / m)        (harmonic oscillator: 2/omega
                                                                        is the Verlet bound, 0.2 a
@@ -19,10 +23,14 @@ namespace PlantCell {
 
 constexpr double NO_TIMESTEP_LIMIT = std::numeric_limits<double>::infinity();
 
-inline double acoustic_timestep_limit(double h, double c_max, double alpha_max, double v_max)
+constexpr double COURANT_SECOND_ORDER = 0.25;    // fix plantcell/integrate
+constexpr double COURANT_FIX_SPH = 0.0625;       // LAMMPS's fix sph
+
+inline double acoustic_timestep_limit(double h, double c_max, double alpha_max, double v_max,
+                                      double courant = COURANT_SECOND_ORDER)
 {
   const double speed = c_max * (1.0 + 1.2 * alpha_max) + v_max;
-  return speed > 0.0 ? 0.25 * h / speed : NO_TIMESTEP_LIMIT;
+  return speed > 0.0 ? courant * h / speed : NO_TIMESTEP_LIMIT;
 }
 
 inline double viscous_timestep_limit(double h, double rho0, double viscosity)

@@ -29,7 +29,7 @@ angle_style plantcell/bend
 angle_coeff 1 modulus 1.85e5 6.0 100.0 rest geometry
 special_bonds lj/coul 0.0 0.0 0.0
 timestep 0.002
-fix integrate all sph
+fix integrate all plantcell/integrate
 fix plane all enforce2d
 )" + neighbor_setup + "\n";
 }

@@ -100,7 +100,7 @@ inline std::string test_cells_deck(const std::string &data, const TestCells &cel
          "bond_style harmonic\nbond_coeff 1 1.0e4 " + std::to_string(cells.bond_length()) + "\n"
          "angle_style harmonic\nangle_coeff 1 1.0e3 " + std::to_string(cells.rest_angle_deg()) + "\n"
          "neighbor 1.0 bin\nneigh_modify every 1 delay 0 check yes\n"
-         "timestep 0.002\nfix integrate all sph\nfix plane all enforce2d\n";
+         "timestep 0.002\nfix integrate all plantcell/integrate\nfix plane all enforce2d\n";
 }
 
 }    // namespace PlantCellTest

@@ -54,7 +54,7 @@ TEST_F(FNPairMPI, RestartMidRunContinuesIdentically)
   command(singlecell_deck(fn) + "run 50 post no\nwrite_restart fn_pair.restart");
   lmp.reset(make_lammps(MPI_COMM_WORLD));
   command("read_restart fn_pair.restart\n" + fn.substr(fn.find("fix fn")) +
-          "\nfix integrate all sph\nfix plane all enforce2d\n"
+          "\nfix integrate all plantcell/integrate\nfix plane all enforce2d\n"
           "neighbor 1.0 bin\nneigh_modify every 1 delay 0 check yes\nrun 50 post no");
   auto *fix = dynamic_cast<LAMMPS_NS::FixPlantCellFN *>(
       lmp->modify->fix[lmp->modify->find_fix("fn")]);

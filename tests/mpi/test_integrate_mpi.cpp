@@ -14,8 +14,7 @@ TEST_F(IntegrateMPI, TwoRanksEqualOneRank)
 {
   std::string deck =
       scene_deck("cluster", 300.0, "neighbor 1.0 bin\nneigh_modify every 1 delay 0 check yes");
-  const std::string sph = "fix integrate all sph\n";
-  deck.replace(deck.find(sph), sph.size(), "fix integrate all plantcell/integrate\n");
+  // the scene decks integrate with fix plantcell/integrate
   deck += "velocity all set 2.0 1.5 0.0 units box\nrun 300 post no";
   std::unique_ptr<LAMMPS_NS::LAMMPS> parallel(make_lammps(MPI_COMM_WORLD));
   run_commands(parallel.get(), deck);

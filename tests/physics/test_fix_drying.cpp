@@ -205,7 +205,7 @@ TEST_F(FixDrying, RestartContinuesTheScheduleIdentically)
   run_commands(first.get(), drying_deck(capped_fix()) + "run 1000\nwrite_restart " + file);
   first.reset();
   lmp.reset(make_lammps(MPI_COMM_WORLD));
-  command("read_restart " + file + "\nfix integrate all sph\nfix plane all enforce2d\n" +
+  command("read_restart " + file + "\nfix integrate all plantcell/integrate\nfix plane all enforce2d\n" +
           drying_setup() + "group fluid type 1\n" + capped_fix() + "\nrun 100000");
   const auto resumed = rows(4);
   for (int s = 0; s < 4; s++)
@@ -221,7 +221,7 @@ TEST_F(FixDrying, RestartRefusesAnotherSchedule)
   command(drying_deck(capped_fix()) + "run 100\nwrite_restart " + file);
   lmp.reset(make_lammps(MPI_COMM_WORLD));
   const std::string msg = error_of(
-      "read_restart " + file + "\nfix integrate all sph\n" + drying_setup() +
+      "read_restart " + file + "\nfix integrate all plantcell/integrate\n" + drying_setup() +
       "group fluid type 1\nfix dry fluid plantcell/drying cell cell schedule 1.0 0.5\n");
   EXPECT_THAT(msg, HasSubstr("continues the schedule x = 1 0.8 0.5 0.2, not x = 1 0.5"));
   if (rank() == 0) std::remove(file.c_str());

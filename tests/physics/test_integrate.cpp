@@ -14,8 +14,8 @@ class Integrate : public LammpsTest {
   double energy_change(const std::string &integrator, double dt, int steps)
   {
     std::string deck = singlecell_deck("neighbor 1.0 bin\nneigh_modify every 1 delay 0 check yes");
-    const std::string sph = "fix integrate all sph\n";
-    deck.replace(deck.find(sph), sph.size(), "fix integrate all " + integrator + "\n");
+    const std::string line = "fix integrate all plantcell/integrate\n";
+    deck.replace(deck.find(line), line.size(), "fix integrate all " + integrator + "\n");
     deck.replace(deck.find("timestep 0.002"), 14, "timestep " + std::to_string(dt));
     command(deck + "thermo_style custom step etotal\nrun 0 post no");
     const double e0 = evaluate("etotal");

@@ -40,7 +40,7 @@ std::string small_box(int dimension, const std::string &pair_style_extra = "")
       "pair_coeff 2 2 wall 1.0 1.9e4 contact 2.0e3 2.0 4 2 adhesion 3.0e3 1.2 2.5 12 4\n"
       "pair_coeff 1 2 viscosity 1.0 boundary 2.0e3 2.6 4 2\n"
       "bond_style zero\nbond_coeff 1\n"
-      "timestep 0.001\nfix integrate all sph\n";
+      "timestep 0.001\nfix integrate all plantcell/integrate\n";
 }
 
 // one atom: type, cell (molecule ID), position, density, velocity
@@ -237,9 +237,9 @@ TEST_F(PairSPH, MomentumAndEnergyConservedWithoutDamping)
 {
   TestCells cells;
   cells.write("pair_sph_cells.data");
-  // inviscid (mu = 0, alpha = 0): every force is conservative. fix sph evaluates the forces with
-  // the half-step density rho + dt/2 drho, a lag of O(dt) that pumps energy into the acoustic
-  // modes: ke + pe drifts at first order in dt and converges to conservation as dt -> 0
+  // inviscid (mu = 0, alpha = 0): every force is conservative. fix plantcell/integrate predicts
+  // the density to the full step: ke + pe drifts at second order in dt (fix sph, with the
+  // half-step density, drifts at first order) and converges to conservation as dt -> 0
   double drift[2], ke_change = 0.0;
   const double duration = 0.3;    // us
   for (int k = 0; k < 2; k++) {
@@ -259,7 +259,7 @@ TEST_F(PairSPH, MomentumAndEnergyConservedWithoutDamping)
     ke_change = evaluate("ke") - ke0;
   }
   EXPECT_GT(ke_change, 5.0 * std::fabs(drift[1]));    // energy really moved between ke and pe
-  EXPECT_NEAR(drift[0] / drift[1], 2.0, 0.3);         // first order in dt
+  EXPECT_NEAR(drift[0] / drift[1], 4.0, 1.0);         // second order in dt (measured 4.58)
 
   // with viscosity the energy decays, momentum still holds
   lmp.reset(make_lammps(MPI_COMM_WORLD));
@@ -282,7 +282,7 @@ TEST_F(PairSPH, RestartContinuesTheRun)
   lmp.reset(make_lammps(MPI_COMM_WORLD));
   command(
       "read_restart pair_sph.restart\nneighbor 1.0 bin\nneigh_modify every 1 delay 0 check yes\n"
-      "fix integrate all sph\nfix plane all enforce2d\nrun 100 post no");
+      "fix integrate all plantcell/integrate\nfix plane all enforce2d\nrun 100 post no");
   const auto x2 = peratom_by_tag("x", 0), y2 = peratom_by_tag("x", 1), rho2 = peratom_by_tag("rho");
   ASSERT_EQ(x2.size(), x.size());
   for (const auto &kv : x) {

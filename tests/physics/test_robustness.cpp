@@ -39,9 +39,10 @@ class Robustness : public LammpsTest {};
 
 TEST_F(Robustness, GuardStopsARunAboveTheTimeStepLimit)
 {
-  // 4x the wall-spring limit (0.00237 us): without the check the wall blows up within steps
+  // 12x the wall-spring limit (0.00237 us, 0.2 of the Verlet bound): beyond the bound the wall
+  // blows up within steps (at 4x, 0.8 of the bound, fix plantcell/integrate stays stable)
   command(singlecell_deck(NEIGHBOR) + "pair_style plantcell/sph h 6.563 thickness 100.0 "
-          "dt_check no\ntimestep 0.01");
+          "dt_check no\ntimestep 0.03");
   const std::string msg = error_of("run 2000");
   EXPECT_THAT(msg, HasSubstr("Pair plantcell/sph: blow-up guard at step "));
   EXPECT_THAT(msg, MatchesRegex(".*at step [1-9][0-9]*: atom [0-9]+ \\(cell 1, type [12]\\) has "
@@ -169,7 +170,7 @@ TEST_F(Robustness, ADataFileWithABrokenWallRingIsRefused)
       "bond_coeff 1 modulus 1.85e5 6.0 100.0 rest geometry prestretch 1.01377\n"
       "angle_coeff 1 modulus 1.85e5 6.0 100.0 rest geometry\n"
       "compute cell all plantcell/cell fluid_type 1 wall_type 2\nthermo_style custom step "
-      "c_cell[3]\ntimestep 0.002\nfix integrate all sph\nfix plane all enforce2d\n";
+      "c_cell[3]\ntimestep 0.002\nfix integrate all plantcell/integrate\nfix plane all enforce2d\n";
   // the intact file runs
   command(setup + "read_data " + good + " fix PLANTCELL_REST NULL PLANTCELL_REST" + styles);
   EXPECT_EQ(error_of("run 0"), "");

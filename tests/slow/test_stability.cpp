@@ -23,10 +23,10 @@ struct Case {
   int nwall = 96;
   double diameter = 163.5;    // um
   double perturb = 0.0;       // um, random displacement of every fluid particle
-  // the fraction of the printed limit the case runs at: 0.95, except where the acoustic limit
-  // binds under fix sph: its half-step density anti-damps the acoustic modes, and 0.25 h/c is
-  // unsafe (bulk x100, 20000 steps: 0.95, 0.6, 0.4, 0.32 of it grow; 0.25 of it = 0.0625 h/c
-  // stays bounded over 60000 steps); fix plantcell/integrate runs the same case at 0.95
+  // the fraction of the printed limit the case runs at. The acoustic limit is integrator-aware:
+  // 0.25 h/c with fix plantcell/integrate, 0.0625 h/c under fix sph (whose half-step density
+  // anti-damps the acoustic modes: bulk x100, 20000 steps at 0.95, 0.6, 0.4, 0.32 of 0.25 h/c
+  // grow, 0.25 of it stays bounded over 60000 steps)
   double fraction = 0.95;
   const char *integrator = "sph";    // or plantcell/integrate (density predicted to the full step)
 };
@@ -122,7 +122,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(make("base"), with(make("wall_x10"), &Case::wall, 10.0),
                       with(make("wall_x100"), &Case::wall, 100.0),
                       with(make("bend_x100"), &Case::bend, 100.0),
-                      with(with(make("bulk_x100"), &Case::bulk, 100.0), &Case::fraction, 0.25),
+                      with(make("bulk_x100"), &Case::bulk, 100.0),
                       [] {
                         Case c = with(make("bulk_x100_integrate"), &Case::bulk, 100.0);
                         c.integrator = "plantcell/integrate";
