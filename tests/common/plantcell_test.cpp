@@ -2,6 +2,7 @@
 
 #include "compute.h"
 #include "fix.h"
+#include "fmt/format.h"
 #include "update.h"
 #include "variable.h"
 
@@ -131,6 +132,18 @@ double LammpsTest::evaluate(const std::string &expression)
 {
   command("variable plantcell_test_eval equal " + expression);
   return lmp->input->variable->compute_equal("v_plantcell_test_eval");
+}
+
+double LammpsTest::energy_force(long tag, int dim, double position, double h)
+{
+  const char *axis = dim == 0 ? "x" : (dim == 1 ? "y" : "z");
+  auto energy_at = [&](double value) {
+    command(fmt::format("set atom {} {} {:.17g}\nrun 0 post no", tag, axis, value));
+    return evaluate("pe");
+  };
+  const double up = energy_at(position + h), down = energy_at(position - h);
+  command(fmt::format("set atom {} {} {:.17g}", tag, axis, position));
+  return -(up - down) / (2.0 * h);
 }
 
 std::string LammpsTest::error_of(const std::string &lines)

@@ -47,6 +47,9 @@ class LammpsTest : public ::testing::Test {
   std::map<long, double> peratom_by_tag(const std::string &name, int column = 0);
   // a global scalar/vector element of a compute, fix or equal-style variable via the variable parser
   double evaluate(const std::string &expression);
+  // -dE/dx of the potential energy pe by a central difference: atom `tag`'s coordinate `dim`
+  // (0 x, 1 y, 2 z) moved by +-h from `position`, then restored
+  double energy_force(long tag, int dim, double position, double h);
   // the message of the LAMMPS error that `lines` raises; "" if none
   std::string error_of(const std::string &lines);
 };

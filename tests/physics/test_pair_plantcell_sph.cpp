@@ -188,17 +188,10 @@ TEST_F(PairSPH, ConservativeForcesAreMinusEnergyGradient)
   double fmax = 0.0;
   for (int tag = 1; tag <= 4; tag++)
     for (int d = 0; d < 2; d++) {
-      const char *axis = d == 0 ? "x" : "y";
-      const double base = d == 0 ? x0.at(tag) : y0.at(tag);
-      command(fmt::format("set atom {} {} {}\nrun 0 post no", tag, axis, base + eps));
-      const double up = evaluate("pe");
-      command(fmt::format("set atom {} {} {}\nrun 0 post no", tag, axis, base - eps));
-      const double down = evaluate("pe");
-      command(fmt::format("set atom {} {} {}", tag, axis, base));
-      const double fd = -(up - down) / (2 * eps);
+      const double fd = energy_force(tag, d, d == 0 ? x0.at(tag) : y0.at(tag), eps);
       const double f = d == 0 ? f0.at(tag) : f1.at(tag);
       fmax = std::max(fmax, std::fabs(f));
-      EXPECT_NEAR(f, fd, 1e-6 * std::fabs(f) + 1e-4) << "atom " << tag << " " << axis;
+      EXPECT_NEAR(f, fd, 1e-6 * std::fabs(f) + 1e-4) << "atom " << tag << " dim " << d;
     }
   EXPECT_GT(fmax, 100.0);    // the laws really act
 }

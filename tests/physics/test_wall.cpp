@@ -168,15 +168,9 @@ TEST_F(Wall, ForcesAreMinusEnergyGradientOnAJitteredRing)
   const double h = 1e-5;
   for (int id = 1; id <= n; id++)
     for (int d = 0; d < 2; d++) {
-      const char *c = d == 0 ? "x" : "y";
-      const double base = d == 0 ? x.at(id) : y.at(id);
-      command(fmt::format("set atom {} {} {:.17g}\nrun 0 post no", id, c, base + h));
-      const double ep = evaluate("pe");
-      command(fmt::format("set atom {} {} {:.17g}\nrun 0 post no", id, c, base - h));
-      const double em = evaluate("pe");
-      command(fmt::format("set atom {} {} {:.17g}", id, c, base));
+      const double fd = energy_force(id, d, d == 0 ? x.at(id) : y.at(id), h);
       const double f = d == 0 ? f0x.at(id) : f0y.at(id);
-      EXPECT_NEAR(-(ep - em) / (2 * h), f, 1e-6 * (1 + std::fabs(f))) << "atom " << id << c;
+      EXPECT_NEAR(fd, f, 1e-6 * (1 + std::fabs(f))) << "atom " << id << " dim " << d;
     }
 }
 
