@@ -130,7 +130,7 @@ void PlantCellCreate::command(int narg, char **arg)
   CellShape shape = CellShape::CIRCLE;
   double diameter = SINGLE_DIAMETER, spacing = -1.0, margin = 1.0, gap = -1.0, pitch = -1.0;
   double density = 1.0, wall_density = -1.0, thickness = 100.0, jitter = 0.0;
-  int nwall = -1, nfluid = -1, jitter_seed = 0;
+  int nwall = -1, nfluid = -1, jitter_seed = 0, rings = 1;
   int fluid_type = 1, wall_type = 2, bond_type = 1, angle_type = 1;
   bool unit_cells = scene == UNITCELL, periodic = false, want_angles = atom->avec->angles_allow;
   bool center_given = false;
@@ -201,10 +201,18 @@ void PlantCellCreate::command(int narg, char **arg)
       center[1] = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
       center_given = true;
       iarg += 3;
+    } else if (key == "rings") {
+      need(2);
+      if (scene != CLUSTER)
+        error->all(FLERR, "plantcell/create: keyword 'rings' is for clusters only");
+      rings = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (rings < 0 || rings > 1000)
+        error->all(FLERR, "plantcell/create: rings = {} must be between 0 and 1000", arg[iarg + 1]);
+      iarg += 2;
     } else if (key == "cells") {
       need(2);
-      if (scene != TISSUE)
-        error->all(FLERR, "plantcell/create: keyword 'cells' is for tissues only");
+      if (scene != TISSUE && scene != CLUSTER)
+        error->all(FLERR, "plantcell/create: keyword 'cells' is for clusters and tissues only");
       if (strcmp(arg[iarg + 1], "single") == 0)
         unit_cells = false;
       else if (strcmp(arg[iarg + 1], "unit") == 0)
@@ -347,7 +355,7 @@ void PlantCellCreate::command(int narg, char **arg)
       error->all(FLERR, "plantcell/create: pitch {} is less than a cell's width {}: cells overlap",
                  pitch, 2.0 * reach);
   }
-  const int ncells = scene == CLUSTER ? CELLS_PER_UNIT : nx * ny;
+  const int ncells = scene == CLUSTER ? hex_cluster_cells(rings) : nx * ny;
   std::vector<Vec2> centres(ncells);
   if (scene == CLUSTER)
     for (int c = 0; c < ncells; c++) centres[c] = cluster_centre(c, pitch);

@@ -174,12 +174,28 @@ inline Vec2 hex_packing_centre(int index, int nx, double pitch)
   return {pitch * (col + 0.5 * (row % 2)), pitch * std::sqrt(3.0) / 2.0 * row};
 }
 
-// the seven-cell cluster: the centre cell, then six neighbours at angles 0, 60, ..., 300 degrees
+// number of cells of a hexagonal cluster of `rings` rings around a centre cell (7, 19, 37, ...)
+inline int hex_cluster_cells(int rings)
+{
+  return 1 + 3 * rings * (rings + 1);
+}
+
+// centres of a hexagonal cluster: the centre cell, then ring k = 1, 2, ... (6k cells each)
+// starting at angle 0 and going anticlockwise; ring 1 is the seed's seven-cell cluster (six
+// neighbours at 0, 60, ..., 300 degrees)
 inline Vec2 cluster_centre(int index, double pitch)
 {
   if (index == 0) return {0.0, 0.0};
-  const double phi = (index - 1) * M_PI / 3.0;
-  return {pitch * std::cos(phi), pitch * std::sin(phi)};
+  int ring = 1;
+  while (index >= hex_cluster_cells(ring)) ring++;
+  const int j = index - hex_cluster_cells(ring - 1);    // position on the ring, 0 .. 6 ring - 1
+  const int side = j / ring, step = j % ring;
+  // walk from corner `side` towards corner `side + 1`, one pitch per step
+  const double phi0 = side * M_PI / 3.0, phi1 = (side + 1) * M_PI / 3.0;
+  const double f = (double) step / ring;
+  const double r = ring * pitch;
+  return {r * ((1.0 - f) * std::cos(phi0) + f * std::cos(phi1)),
+          r * ((1.0 - f) * std::sin(phi0) + f * std::sin(phi1))};
 }
 
 }    // namespace PlantCell

@@ -250,6 +250,37 @@ TEST_F(SceneCell, ClusterUnitCellAndTissueCounts)
   EXPECT_NEAR(global(C::NCELLS), 8.0, 0.0);
 }
 
+TEST_F(SceneCell, LargerClustersOfCellsAndUnitCells)
+{
+  // two rings = 19 cells; the outer ring's cells are their ring number of pitches out or less
+  command(box(1600.0, "hybrid angle sph", "", 4) + "plantcell/create cluster rings 2 wall_type 3\n"
+          "plantcell/create cluster rings 0 cells unit center 1100 1100 fluid_type 2 "
+          "wall_type 4\n" + forces +
+          "compute c all plantcell/cell h 6.5 fluid_type 1*2 wall_type 3*4\nrun 0 post no");
+  ASSERT_EQ(lmp->atom->natoms, 19 * 752 + 1980);
+  EXPECT_EQ(lmp->atom->nbonds, 19 * 96 + 252);
+  const WallPolygon w{CellShape::CIRCLE, 96, D};
+  const double pitch = 2.0 * w.circumradius() + w.spacing();
+  const auto centre = row(1);
+  int second_ring = 0;
+  for (int c = 1; c <= 19; c++) {
+    const auto r = row(c);
+    check_regular(r, {96, D});
+    const double dist = std::hypot(r[C::CENTROID_X] - centre[C::CENTROID_X],
+                                   r[C::CENTROID_Y] - centre[C::CENTROID_Y]);
+    if (c > 7) {
+      EXPECT_GT(dist, pitch * 1.5) << c;
+      second_ring++;
+    }
+  }
+  EXPECT_EQ(second_ring, 12);
+  // a cluster of no rings of unit cells is the unit cell
+  check_regular(row(20), {252, std::sqrt(7.0) * D});
+  EXPECT_EQ(row(20)[C::NFLUID], 1728.0);
+  EXPECT_THAT(error_of("plantcell/create single rings 2"), HasSubstr("'rings' is for clusters only"));
+  EXPECT_THAT(error_of("plantcell/create cluster rings -1"), HasSubstr("rings = -1 must be"));
+}
+
 TEST_F(SceneCell, PeriodicTissue)
 {
   // 6 x 4 cells at pitch 175 um fill a 1050 x 606.2 um periodic box

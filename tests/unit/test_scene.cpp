@@ -83,6 +83,35 @@ TEST(Scene, PackingDistances)
     EXPECT_NEAR(std::hypot(p.x, p.y), pitch, 1e-12);
     EXPECT_NEAR(std::hypot(p.x - q.x, p.y - q.y), pitch, 1e-12);    // ring neighbours touch too
   }
+  // larger clusters: 1 + 3N(N+1) cells on the hexagonal lattice; no two closer than the pitch,
+  // every cell but the outer ring's has six neighbours at the pitch, ring k at hex distance k
+  EXPECT_EQ(hex_cluster_cells(0), 1);
+  EXPECT_EQ(hex_cluster_cells(2), 19);
+  EXPECT_EQ(hex_cluster_cells(5), 91);
+  const int rings = 4, n = hex_cluster_cells(rings);
+  int interior_with_six = 0;
+  for (int c = 0; c < n; c++) {
+    const Vec2 p = cluster_centre(c, pitch);
+    int touching = 0;
+    for (int d = 0; d < n; d++) {
+      if (d == c) continue;
+      const Vec2 q = cluster_centre(d, pitch);
+      const double dist = std::hypot(p.x - q.x, p.y - q.y);
+      EXPECT_GT(dist, pitch * (1.0 - 1e-9)) << c << " " << d;
+      if (dist < pitch * (1.0 + 1e-9)) touching++;
+    }
+    if (c < hex_cluster_cells(rings - 1)) {
+      EXPECT_EQ(touching, 6) << c;
+      interior_with_six++;
+    }
+    // the outermost cell of ring k is k pitches out (corners) or between k cos30 and k
+    int ring = 0;
+    while (c >= hex_cluster_cells(ring)) ring++;
+    const double r = std::hypot(p.x, p.y) / pitch;
+    EXPECT_LE(r, ring + 1e-9) << c;
+    EXPECT_GE(r, ring * std::sqrt(3.0) / 2.0 - 1e-9) << c;
+  }
+  EXPECT_EQ(interior_with_six, hex_cluster_cells(rings - 1));
   // every cell of a hexagonal packing has its nearest neighbours at the pitch
   const int nx = 5;
   const Vec2 a = hex_packing_centre(7, nx, pitch);    // row 1, column 2
