@@ -1,6 +1,7 @@
 # USER-PLANTCELL tests (GoogleTest under CTest). Every tests/<label>/test_*.cpp is one program;
 # the folder is its CTest label:
-#   unit     pure physics pieces (kernels, equations of state, wall laws, polygon metrics)
+#   unit     pure physics pieces (kernels, equations of state, wall laws, polygon metrics) and
+#            the error-message documentation check (check_error_docs.py)
 #   physics  LAMMPS runs through the library interface that assert physics
 #   mpi      the same programs under mpirun -np 2 (1 and 2 ranks must agree)
 #   slow     long physics runs (skipped by the quick subset: ctest -LE slow)
@@ -52,6 +53,17 @@ foreach(label unit physics mpi slow)
     endif()
   endforeach()
 endforeach()
+
+# every error and warning message of src/USER-PLANTCELL is in doc/src/Howto_plantcell_errors.rst
+# and every message listed there still exists (a script, not a GoogleTest program)
+find_program(PLANTCELL_PYTHON3 python3 HINTS /usr/bin)
+if(NOT PLANTCELL_PYTHON3)
+  message(FATAL_ERROR "python3 not found: install the Debian package python3")
+endif()
+add_test(NAME unit:error_messages_documented
+         COMMAND ${PLANTCELL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_error_docs.py
+                 ${CMAKE_SOURCE_DIR}/src/USER-PLANTCELL ${CMAKE_SOURCE_DIR}/doc/src/Howto_plantcell_errors.rst)
+set_tests_properties(unit:error_messages_documented PROPERTIES LABELS unit)
 
 # the package's sources against the headers of current LAMMPS releases (Debian's newer suites):
 # compiles every plantcell_compat.h branch; skipped where the source cannot be fetched
