@@ -60,7 +60,7 @@ PairPlantCellSPH::PairPlantCellSPH(LAMMPS *lmp) :
     gamma(7.0), p_background(0.0), dt_check(1), guard(1), guard_lo(GUARD_LO), guard_hi(GUARD_HI),
     guard_speed(GUARD_SPEED_AUTO), any_artvisc(false), any_law(false), inv_thickness(1.0),
     info_printed(false), printed_dt(-1.0), guard_speed_sq(0.0), nmax(0), atom_pressure(nullptr),
-    p_over_rho2(nullptr), external_list(nullptr), ntypes_p1(0)
+    p_over_rho2(nullptr), inv_rho(nullptr), external_list(nullptr), ntypes_p1(0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -73,6 +73,7 @@ PairPlantCellSPH::~PairPlantCellSPH()
 {
   memory->destroy(atom_pressure);
   memory->destroy(p_over_rho2);
+  memory->destroy(inv_rho);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -541,8 +542,10 @@ void PairPlantCellSPH::update_pressure()
     nmax = atom->nmax;
     memory->destroy(atom_pressure);
     memory->destroy(p_over_rho2);
+    memory->destroy(inv_rho);
     memory->create(atom_pressure, nmax, "plantcell/sph:pressure");
     memory->create(p_over_rho2, nmax, "plantcell/sph:p_over_rho2");
+    memory->create(inv_rho, nmax, "plantcell/sph:inv_rho");
   }
   const double *rho = atom->rho;
   const double *const *v = atom->v;
@@ -551,7 +554,7 @@ void PairPlantCellSPH::update_pressure()
   for (int i = 0; i < nall; i++) {
     const int t = type[i];
     if (types[t].role == NO_ROLE) {
-      atom_pressure[i] = p_over_rho2[i] = 0.0;
+      atom_pressure[i] = p_over_rho2[i] = inv_rho[i] = 0.0;
       continue;
     }
     if (i < nlocal) {
@@ -570,7 +573,8 @@ void PairPlantCellSPH::update_pressure()
     }
     const double p = eos[t].pressure(rho[i]);
     atom_pressure[i] = p;
-    p_over_rho2[i] = p / (rho[i] * rho[i]);
+    inv_rho[i] = 1.0 / rho[i];
+    p_over_rho2[i] = p * inv_rho[i] * inv_rho[i];
   }
 }
 
@@ -687,6 +691,12 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
   const int ntp1 = atom->ntypes + 1;
   const double inv_t = inv_thickness;
   const double h_art = w.h, eta_sq = 0.01 * w.h * w.h;
+  // the per-type tables and per-atom arrays as locals: the stores to f and drho cannot move them
+  const unsigned char *const terms_same_p = terms_same.data(), *const terms_other_p = terms_other.data();
+  const PlantCell::ContactLaw *const law_same_p = law_same.data(), *const law_other_p = law_other.data();
+  const double *const visc2_p = visc2.data(), *const alpha_c_p = alpha_c.data();
+  const double *const p_over_rho2_p = p_over_rho2, *const inv_rho_p = inv_rho;
+  const bool energy = EVFLAG && eflag_either;
 
   const int inum = l->inum;
   const int *ilist = l->ilist;
@@ -699,10 +709,10 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
     const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
     const int itype = type[i];
     const double mi = rmass ? rmass[i] : mass[itype];
-    const double rhoi = rho[i], pri = p_over_rho2[i];
+    const double rhoi = rho[i], inv_rhoi = inv_rho_p[i], pri = p_over_rho2_p[i];
     const tagint moli = mol ? mol[i] : 0;
-    const unsigned char *same_row = &terms_same[itype * ntp1];
-    const unsigned char *other_row = &terms_other[itype * ntp1];
+    const unsigned char *same_row = terms_same_p + itype * ntp1;
+    const unsigned char *other_row = terms_other_p + itype * ntp1;
     const double *cutsq_row = cutsq[itype];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
 
@@ -727,31 +737,30 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
       bool acts = false;
       if ((terms & SPH) && rsq < w.cutoff_sq) {
         const double mj = rmass ? rmass[j] : mass[jtype];
-        const double rhoj = rho[j];
-        const double gradw = w.dwdr(r) / r;    // grad_i W = gradw * (x_i - x_j)
+        const double gradw = w.dwdr_over_r(r);    // grad_i W = gradw * (x_i - x_j)
         dvx = vxi - v[j][0];
         dvy = vyi - v[j][1];
         dvz = vzi - v[j][2];
         const double dvdotr = dvx * dx + dvy * dy + dvz * dz;
         const double mm = inv_t * mi * mj * gradw;
-        double pterm = pri + p_over_rho2[j];
+        double pterm = pri + p_over_rho2_p[j];
         if (ARTVISC && dvdotr < 0.0) {
           const double mu_ij = h_art * dvdotr / (rsq + eta_sq);
-          pterm -= alpha_c[itype * ntp1 + jtype] * mu_ij * 2.0 / (rhoi + rhoj);
+          pterm -= alpha_c_p[itype * ntp1 + jtype] * mu_ij * 2.0 / (rhoi + rho[j]);
         }
         fpair = -mm * pterm;
-        fvisc = mm * visc2[itype * ntp1 + jtype] / (rhoi * rhoj);
+        fvisc = mm * visc2_p[itype * ntp1 + jtype] * inv_rhoi * inv_rho_p[j];
         const double ddrho = inv_t * dvdotr * gradw;
         drhoi += mj * ddrho;
         if (newton_pair || j < nlocal) drho[j] += mi * ddrho;
         acts = true;
       }
       if (LAWS && (terms & LAW) && !special) {
-        const ContactLaw &law = same ? law_same[itype * ntp1 + jtype]
-                                     : law_other[itype * ntp1 + jtype];
+        const ContactLaw &law = same ? law_same_p[itype * ntp1 + jtype]
+                                     : law_other_p[itype * ntp1 + jtype];
         if (r < law.cutoff) {
           fpair += law.fpair(r);
-          if (EVFLAG && eflag_either) evdwl = law.energy(r);
+          if (energy) evdwl = law.energy(r);
           acts = true;
         }
       }
@@ -1027,5 +1036,5 @@ void PairPlantCellSPH::read_restart(FILE *fp)
 
 double PairPlantCellSPH::memory_usage()
 {
-  return 2.0 * nmax * sizeof(double) + (double) coeffs.size() * sizeof(PairCoeffs);
+  return 3.0 * nmax * sizeof(double) + (double) coeffs.size() * sizeof(PairCoeffs);
 }

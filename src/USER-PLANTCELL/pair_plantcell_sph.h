@@ -91,7 +91,7 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
 
   // per-atom, local + ghost
   int nmax;
-  double *atom_pressure, *p_over_rho2;
+  double *atom_pressure, *p_over_rho2, *inv_rho;    // per local and ghost atom, each step
 
   class NeighList *external_list;    // fix plantcell/fn's half list, or nullptr: LAMMPS's
 

@@ -8,6 +8,8 @@
    Each kernel is a stateless type with q = r/h:
      W(r)     = norm(dim) / h^dim     * f(q)
      dW/dr(r) = norm(dim) / h^(dim+1) * df(q)
+     dW/dr / r = norm(dim) / h^(dim+2) * df_over_q(q)   (the gradient factor of the pair loops,
+                                                         without a division per pair)
    so that styles can be templated on the kernel (no per-pair branch).
 ------------------------------------------------------------------------- */
 
@@ -43,6 +45,15 @@ struct CubicSpline {
     }
     return 0.0;
   }
+  static double df_over_q(double q)
+  {
+    if (q < 1.0) return -3.0 + 2.25 * q;
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -0.75 * t * t / q;
+    }
+    return 0.0;
+  }
 };
 
 // Wendland C2 (Wendland 1995; Dehnen & Aly 2012), support 2h. Free of the pairing instability.
@@ -62,6 +73,12 @@ struct WendlandC2 {
     const double t = 1.0 - 0.5 * q;
     return -5.0 * q * t * t * t;
   }
+  static double df_over_q(double q)
+  {
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    return -5.0 * t * t * t;
+  }
 };
 
 // Lucy (1977) quartic, as in LAMMPS pair sph/*: support 2h (= LAMMPS's "h").
@@ -79,6 +96,12 @@ struct Lucy {
     if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
     return -3.0 * q * t * t;
+  }
+  static double df_over_q(double q)
+  {
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    return -3.0 * t * t;
   }
 };
 
@@ -107,15 +130,18 @@ inline const char *kernel_name(KernelKind kind)
 
 // A kernel bound to one smoothing length and dimension, with the prefactors precomputed.
 template <class K> struct BoundKernel {
-  double h, inv_h, w_prefactor, dw_prefactor, cutoff, cutoff_sq;
+  double h, inv_h, w_prefactor, dw_prefactor, dw_over_r_prefactor, cutoff, cutoff_sq;
   BoundKernel(double h_, int dim) :
       h(h_), inv_h(1.0 / h_), w_prefactor(K::norm(dim) / std::pow(h_, dim)),
-      dw_prefactor(K::norm(dim) / std::pow(h_, dim + 1)), cutoff(KERNEL_SUPPORT * h_),
+      dw_prefactor(K::norm(dim) / std::pow(h_, dim + 1)),
+      dw_over_r_prefactor(K::norm(dim) / std::pow(h_, dim + 2)), cutoff(KERNEL_SUPPORT * h_),
       cutoff_sq(cutoff * cutoff)
   {
   }
   double w(double r) const { return w_prefactor * K::f(r * inv_h); }
   double dwdr(double r) const { return dw_prefactor * K::df(r * inv_h); }
+  // dW/dr / r: grad_i W_ij = dwdr_over_r(r_ij) * (x_i - x_j)
+  double dwdr_over_r(double r) const { return dw_over_r_prefactor * K::df_over_q(r * inv_h); }
 };
 
 // Runtime evaluation for setup code and tests (not for inner loops).

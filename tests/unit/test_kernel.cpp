@@ -51,6 +51,27 @@ TEST(Kernel, GradientIsDerivativeOfKernel)
       }
 }
 
+TEST(Kernel, GradientFactorIsDerivativeOverDistance)
+{
+  // the pair loops' division-free dW/dr / r against dW/dr divided by r, both sides of the
+  // cubic spline's join at q = 1 and up to the support
+  const double h = 6.563;
+  auto check = [&](const auto &w, const char *name) {
+    for (double q = 0.01; q < 2.0; q += 0.0137) {
+      const double r = q * h;
+      EXPECT_NEAR(w.dwdr_over_r(r), w.dwdr(r) / r, 1e-13 * std::fabs(w.dwdr(h) / h))
+          << name << " q = " << q;
+    }
+    EXPECT_EQ(w.dwdr_over_r(2.0 * h), 0.0) << name;
+    EXPECT_LT(w.dwdr_over_r(1e-9 * h), 0.0) << name;    // finite and repulsive at the centre
+  };
+  for (int dim : {2, 3}) {
+    check(BoundKernel<CubicSpline>(h, dim), "cubic");
+    check(BoundKernel<WendlandC2>(h, dim), "wendland");
+    check(BoundKernel<Lucy>(h, dim), "lucy");
+  }
+}
+
 TEST(Kernel, CompactSupportAndSmoothAtJoins)
 {
   const double h = 2.0;
