@@ -65,6 +65,14 @@ add_test(NAME unit:error_messages_documented
                  ${CMAKE_SOURCE_DIR}/src/USER-PLANTCELL ${CMAKE_SOURCE_DIR}/doc/src/Howto_plantcell_errors.rst)
 set_tests_properties(unit:error_messages_documented PROPERTIES LABELS unit)
 
+# the benchmark driver's quick matrix (coarse scenes in every neighbour mode through the full
+# drying schedule, ~4 min): the modes agree, nothing leaks, the unit cell is within 5 % of the
+# reference (tools/bench_drying.py --check; timings are reported, never checked)
+add_test(NAME bench:drying_quick
+         COMMAND ${PLANTCELL_PYTHON3} ${CMAKE_SOURCE_DIR}/tools/bench_drying.py --quick --check
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/bench_drying_quick --lmp $<TARGET_FILE:lmp>)
+set_tests_properties(bench:drying_quick PROPERTIES LABELS "bench;slow")
+
 # the package's sources against the headers of current LAMMPS releases (Debian's newer suites):
 # compiles every plantcell_compat.h branch; skipped where the source cannot be fetched
 foreach(suite trixie sid)

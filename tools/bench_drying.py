@@ -32,6 +32,9 @@ Matrices:
              SCALING_VARS), FN, 1 rank, the largest also on 2 ranks; cost per real cell and
              step and per stage, memory per particle
 --jobs N runs N single-rank runs at a time (default 1: timings on an otherwise idle machine).
+--check exits with status 1 unless the physics holds (timings are never checked): no run leaks a
+particle, the neighbour modes of one scene and resolution give the same stage metrics (relative
+1e-3), and every unit-cell run is within 5 % of the reference at every stage.
 """
 import argparse
 import concurrent.futures
@@ -181,6 +184,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--lmp", default=os.path.join(REPO, "build", "lammps", "lmp"))
     ap.add_argument("--only", default="", help="run only the labels containing this")
+    ap.add_argument("--check", action="store_true", help="assert the physics (see above)")
     ap.add_argument("--plots-only", action="store_true",
                     help="no runs: tables and plots from DIR/bench_drying.csv's runs folders")
     args = ap.parse_args()
@@ -208,7 +212,33 @@ def main():
         for r in parallel:
             results[r.label] = execute(r, args.out, args.lmp)
             print(f"{r.label}: {results[r.label]['loop_s']:.1f} s", flush=True)
-    report(name, runs, results, args.out, args.jobs)
+    table = report(name, runs, results, args.out, args.jobs)
+    if args.check:
+        failures = check(runs, results, table)
+        for f in failures:
+            print("CHECK FAILED:", f)
+        print(f"check: {len(failures)} failure(s)")
+        sys.exit(1 if failures else 0)
+
+
+def check(runs, results, table):
+    failures = [f"{r['run']} leaks {r['leaks_max']} particle(s)" for r in table if r["leaks_max"]]
+    groups = {}
+    for r in runs:
+        if not r.extra and r.ranks == 1:
+            groups.setdefault((r.kind, r.rings, r.res), []).append(r)
+    for members in groups.values():
+        base = results[members[0].label]["stages"]
+        for other in members[1:]:
+            for a, b in zip(base, results[other.label]["stages"]):
+                for m in METRICS:
+                    if abs(float(b[m]) / float(a[m]) - 1.0) > 1e-3:
+                        failures.append(f"{other.label} differs from {members[0].label}: {m} at "
+                                        f"x = {a['x']}: {b[m]} against {a[m]}")
+    for row in table:
+        if "unit" in row["scene"] and row.get("err_ref_max", 0.0) > 0.05:
+            failures.append(f"{row['run']}: {100 * row['err_ref_max']:.2f} % from the reference")
+    return failures
 
 
 def report(name, runs, results, out, jobs):
@@ -259,7 +289,8 @@ def report(name, runs, results, out, jobs):
     with open(os.path.join(out, "bench_drying.md"), "w") as f:
         f.write(md)
     print(md)
-    plots(name, runs, results, table, reference, out)
+    plots(name, runs, results, table, reference, ref_run.label if ref_run else "", out)
+    return table
 
 
 def pct(v):
@@ -324,7 +355,7 @@ def markdown(name, table, ref_run, jobs):
     return "\n".join(lines) + "\n"
 
 
-def plots(name, runs, results, table, reference, out):
+def plots(name, runs, results, table, reference, ref_label, out):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -337,8 +368,8 @@ def plots(name, runs, results, table, reference, out):
     if name != "scaling":
         fig, ax = plt.subplots(figsize=(7, 5))
         for r in table:
-            if r.get("err_ref_max") is None or r["run"] == "":
-                continue
+            if r.get("err_ref_max") is None or r["run"] == ref_label:
+                continue    # the reference itself has no error
             face = colours[r["mode"]] if "unit" in r["scene"] else "none"
             ax.scatter(r["loop_s"], max(100 * r["err_ref_max"], 1e-3), marker=markers[r["resolution"]],
                        edgecolors=colours[r["mode"]], facecolors=face, s=50)
@@ -353,7 +384,8 @@ def plots(name, runs, results, table, reference, out):
         ax.set_yscale("log")
         ax.set_xlabel("LAMMPS loop time of the full drying schedule (s, 1 core)")
         ax.set_ylabel("largest stage error against the reference (%)")
-        ax.set_title("Error against run time (filled: unit cells; open: real cells)")
+        ax.set_title(f"Error against run time (filled: unit cells; open: real cells)\n"
+                     f"reference: {ref_label}", fontsize=9)
         ax.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(os.path.join(out, "pareto.png"), dpi=120)
