@@ -391,7 +391,7 @@ def plots(name, runs, results, table, reference, ref_label, out):
         fig.savefig(os.path.join(out, "pareto.png"), dpi=120)
         plt.close(fig)
     # wall time per stage
-    fig, ax = plt.subplots(figsize=(7, 5))
+    fig, ax = plt.subplots(figsize=(10, 5))
     for r in table:
         times = [float(t) for t in r["stage_walltime_s"].split()]
         style = "-" if "unit" in r["scene"] else "--"
@@ -399,9 +399,12 @@ def plots(name, runs, results, table, reference, ref_label, out):
                 color=colours[r["mode"]], label=f"{r['scene']} {r['mode']} {r['resolution']}"
                 + (f" np{r['ranks']}" if r["ranks"] > 1 else ""))
     ax.set_yscale("log")
-    ax.set_xlabel("stage (x = 1.0, 0.8, 0.6, 0.4, 0.2)")
+    ax.set_xticks(range(1, 6))
+    ax.set_xticklabels([f"{k}: x = {x}" for k, x in enumerate((1.0, 0.8, 0.6, 0.4, 0.2), 1)])
     ax.set_ylabel("wall time of the stage (s)")
-    ax.legend(fontsize=5, ncol=2)
+    ax.set_title("Wall time per drying stage (solid: unit cells; dashed: real cells)")
+    ax.legend(fontsize=6, ncol=1 if len(table) < 20 else 2, loc="upper left",
+              bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(os.path.join(out, "stage_time.png"), dpi=120)
     plt.close(fig)
