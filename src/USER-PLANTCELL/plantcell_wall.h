@@ -23,8 +23,12 @@
 
 namespace PlantCell {
 
-// safety factor on the stability limit 2/omega_max of velocity Verlet (DESIGN section 2)
-constexpr double WALL_TIMESTEP_SAFETY = 0.2;
+// safety factor on the stability limit 2/omega_max of velocity Verlet for the wall ring's highest
+// mode. DESIGN section 2 suggests 0.2; measured on the seven-cell drying schedule (fix
+// plantcell/integrate, 14 Dec 2026): stage metrics equal to 1e-4 up to 0.69 x 2/omega_max, off by
+// 2 % at 0.86 x, blow-up at 1.03 x (step 38) - as the ring analysis predicts. 0.5 leaves a factor
+// 2 to the blow-up and 1.4 to the first loss of accuracy.
+constexpr double WALL_TIMESTEP_SAFETY = 0.5;
 
 // stretching stiffness of a segment of rest length l0, wall thickness t, out-of-plane depth T
 inline double stretching_stiffness(double modulus, double t, double depth, double l0)

@@ -39,8 +39,9 @@ class Robustness : public LammpsTest {};
 
 TEST_F(Robustness, GuardStopsARunAboveTheTimeStepLimit)
 {
-  // 12x the wall-spring limit (0.00237 us, 0.2 of the Verlet bound): beyond the bound the wall
-  // blows up within steps (at 4x, 0.8 of the bound, fix plantcell/integrate stays stable)
+  // 5x the wall-spring limit (0.0059 us, 0.5 of the Verlet bound 2/omega_max = 0.0119 us): beyond
+  // the bound the wall blows up within steps (at 0.8 of the bound fix plantcell/integrate stays
+  // stable)
   command(singlecell_deck(NEIGHBOR) + "pair_style plantcell/sph h 6.563 thickness 100.0 "
           "dt_check no\ntimestep 0.03");
   const std::string msg = error_of("run 2000");

@@ -120,8 +120,9 @@ TEST_F(Wall, TwoParticleSpringAndDashpotByHand)
   wall->set_stiffness_factor(2.0);
   command("run 0 post no");
   EXPECT_NEAR(fx().at(1), 2 * ks * (5.5 - 0.8 * l0), 1e-9 * ks);
-  // time step: 0.2 * 2 / sqrt(2 k (1/m + 1/m))
-  EXPECT_NEAR(wall->timestep_limit(), 0.4 / std::sqrt(2 * 2 * ks * 2 / 3210.0), 1e-14);
+  // time step: safety * 2 / sqrt(2 k (1/m + 1/m))
+  EXPECT_NEAR(wall->timestep_limit(),
+              WALL_TIMESTEP_SAFETY * 2.0 / std::sqrt(2 * 2 * ks * 2 / 3210.0), 1e-14);
 }
 
 TEST_F(Wall, ThreeParticleBendingByHand)
@@ -144,7 +145,7 @@ TEST_F(Wall, ThreeParticleBendingByHand)
   EXPECT_NEAR(fx().at(1), 0.0, 1e-12);
   EXPECT_NEAR(fy().at(1), m * -5.0 / 25.0, 1e-12);
   expect_balanced(100.0);
-  // time step: 0.2 * 2 / sqrt(16 k_b / (m l^2)) with l the mean initial segment length
+  // time step: safety * 2 / sqrt(16 k_b / (m l^2)) with l the mean initial segment length
   auto *bend = dynamic_cast<BendingModel *>(lmp->force->angle);
   ASSERT_NE(bend, nullptr);
   const double l = 0.5 * (5.0 + std::sqrt(26.0));

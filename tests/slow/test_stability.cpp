@@ -28,7 +28,8 @@ struct Case {
   // anti-damps the acoustic modes: bulk x100, 20000 steps at 0.95, 0.6, 0.4, 0.32 of 0.25 h/c
   // grow, 0.25 of it stays bounded over 60000 steps)
   double fraction = 0.95;
-  const char *integrator = "sph";    // or plantcell/integrate (density predicted to the full step)
+  // the package's integrator (density predicted to the full step), or LAMMPS's fix sph
+  const char *integrator = "plantcell/integrate";
 };
 
 // the single cell of examples/singlecell with factors on its parameters; fluid spacing, h and the
@@ -76,6 +77,23 @@ double limit_of(const std::string &msg)
   return std::regex_search(msg, m, re) ? std::stod(m[1]) : -1.0;
 }
 
+// the name of the printed limit that binds (the one equal to the smallest)
+std::string binding_of(const std::string &msg, double limit)
+{
+  const char *names[][2] = {{"acoustic", "acoustic [^=]*= ([0-9.eE+-]+)"},
+                            {"viscous", "viscous [^=]*= ([0-9.eE+-]+)"},
+                            {"contact laws", "contact laws ([0-9.eE+-]+)"},
+                            {"wall springs", "wall springs ([0-9.eE+-]+)"},
+                            {"bending", "bending ([0-9.eE+-]+)"}};
+  for (const auto &n : names) {
+    std::smatch m;
+    if (std::regex_search(msg, m, std::regex(n[1])) &&
+        std::fabs(std::stod(m[1]) / limit - 1.0) < 1e-3)
+      return n[0];
+  }
+  return "?";
+}
+
 }    // namespace
 
 class Stability : public LammpsTest, public ::testing::WithParamInterface<Case> {};
@@ -84,7 +102,8 @@ TEST_P(Stability, RunsAtTheAllowedStepAndRefusesALargerOne)
 {
   const Case c = GetParam();
   command(deck(c) + "timestep 1000.0");
-  const double limit = limit_of(error_of("run 0 post no"));
+  const std::string refusal = error_of("run 0 post no");
+  const double limit = limit_of(refusal);
   ASSERT_GT(limit, 0.0) << c.name;
 
   // above the limit: the time-step error at setup
@@ -106,10 +125,10 @@ TEST_P(Stability, RunsAtTheAllowedStepAndRefusesALargerOne)
     EXPECT_LT(drho, 0.05) << c.name;
   }
   if (rank() == 0)
-    std::printf("[ stability ] %-14s dt limit %.4g us, dt %.4g us, %d steps: %s, leaks %g, "
-                "density excursion %.3g rho0\n",
-                c.name, limit, c.fraction * limit, NSTEPS, msg.empty() ? "ran" : msg.c_str(), leaks,
-                drho);
+    std::printf("[ stability ] %-14s dt limit %.4g us (%s, %s), dt %.4g us, %d steps: %s, "
+                "leaks %g, density excursion %.3g rho0\n",
+                c.name, limit, binding_of(refusal, limit).c_str(), c.integrator,
+                c.fraction * limit, NSTEPS, msg.empty() ? "ran" : msg.c_str(), leaks, drho);
 }
 
 namespace {
@@ -124,8 +143,13 @@ INSTANTIATE_TEST_SUITE_P(
                       with(make("bend_x100"), &Case::bend, 100.0),
                       with(make("bulk_x100"), &Case::bulk, 100.0),
                       [] {
-                        Case c = with(make("bulk_x100_integrate"), &Case::bulk, 100.0);
-                        c.integrator = "plantcell/integrate";
+                        Case c = with(make("bulk_x100_fix_sph"), &Case::bulk, 100.0);
+                        c.integrator = "sph";
+                        return c;
+                      }(),
+                      [] {
+                        Case c = make("base_fix_sph");
+                        c.integrator = "sph";
                         return c;
                       }(),
                       with(make("turgor_x5"), &Case::turgor, 5.0),
