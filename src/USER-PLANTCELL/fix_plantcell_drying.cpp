@@ -17,6 +17,10 @@
    the pair style's background pressure, which keeps the fluid's absolute pressure positive (no
    tensile clumping when the turgor falls to zero) while the wall carries only the gauge turgor.
    The stage rows then report the gauge turgor (mean fluid pressure - P) and its consistency.
+   With `virial_correction yes` the fix sets, at every check, the pair style's kernel-gradient
+   factor of every cell to kappa = A / sum_i V_i G_i (plantcell_gradient.h; A the area of its
+   wall polygon), so that the SPH fluid transmits its whole pressure to the wall: without it the
+   wall force falls short by 1 - 1/kappa (~5 %) times (background + turgor)/turgor.
 ------------------------------------------------------------------------- */
 
 #include "fix_plantcell_drying.h"
@@ -36,6 +40,7 @@
 #include "neighbor.h"
 #include "pair.h"
 #include "plantcell_compat.h"
+#include "plantcell_gradient.h"
 #include "plantcell_kernel.h"
 #include "plantcell_model.h"
 #include "plantcell_rhosum.h"
@@ -68,14 +73,15 @@ const char *const COLUMN_NAMES[FixPlantCellDrying::NCOLUMNS] = {
 /* ----------------------------------------------------------------------
    fix ID group plantcell/drying cell CELL_ID [schedule x1 x2 ...] [solids S]
        [thickness plane|isotropic] [contraction C] [stiffening K] [kernel NAME] [every N]
-       [ke_tol F] [area_tol F] [max_steps N] [ramp M] [ambient P] [file NAME]
+       [ke_tol F] [area_tol F] [max_steps N] [ramp M] [ambient P] [virial_correction yes|no]
+       [file NAME]
 ------------------------------------------------------------------------- */
 
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), schedule({1.0, 0.8, 0.6, 0.4, 0.2}), solids(0.14),
     thickness_law(ThicknessLaw::PLANE_STRAIN), contraction(0.15), stiffening(0.0),
     kernel(KernelKind::CUBIC), ke_tol(1e-3), area_tol(1e-4), max_steps(50000), ramp(10),
-    ambient(0.0), fp(nullptr), stage(0), x_applied(1.0), ramp_step(0), stage_start(-1),
+    ambient(0.0), virial_correction(0), fp(nullptr), stage(0), x_applied(1.0), ramp_step(0), stage_start(-1),
     have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0), ref_roundness(0.0),
     fresh_mass(0.0), fresh_thickness(0.0), thickness(0.0), convergence(1e-3, 1e-4), cell(nullptr),
     fluid(nullptr), list(nullptr), stopped_run(false), stage_wall_start(0.0), comm_stage(COMM_MASS)
@@ -157,6 +163,15 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
       ambient = utils::numeric(FLERR, value("ambient"), false, lmp);
       if (ambient < 0.0)
         error->all(FLERR, "Fix plantcell/drying: ambient pressure {} must be >= 0", ambient);
+    } else if (key == "virial_correction") {
+      const std::string flag = value("virial_correction");
+      if (flag == "yes")
+        virial_correction = 1;
+
+      else if (flag == "no")
+        virial_correction = 0;
+      else
+        error->all(FLERR, "Fix plantcell/drying: virial_correction '{}' must be yes or no", flag);
     } else if (key == "file") {
       file = value("file");
     } else
@@ -265,6 +280,10 @@ void FixPlantCellDrying::init()
                "Fix plantcell/drying: ambient pressure {} needs the wall rings' bonds "
                "(a molecular atom style)",
                ambient);
+  if (virial_correction && !(atom->molecular && atom->molecule_flag))
+    error->all(FLERR,
+               "Fix plantcell/drying: virial_correction needs the wall rings' bonds and "
+               "molecule IDs (cells)");
 
   bool damped = false;
   for (int ifix = 0; ifix < modify->nfix; ifix++)
@@ -323,10 +342,9 @@ void FixPlantCellDrying::setup(int)
     convergence.start();
     ramp_on();
   }
-  if (ambient > 0.0) {
-    find_ring_sense();
-    post_force(0);
-  }
+  if (ambient > 0.0 || virial_correction) measure_rings();
+  if (ambient > 0.0) post_force(0);
+  if (virial_correction) update_gradient_factors(true);
 }
 
 /* ----------------------------------------------------------------------
@@ -357,10 +375,10 @@ bool FixPlantCellDrying::ring_neighbours(int i, int &prev, int &next) const
 }
 
 /* ----------------------------------------------------------------------
-   sense of every ring from its signed shoelace area (unwrapped coordinates)
+   sense and area of every ring from its signed shoelace area (unwrapped coordinates)
 ------------------------------------------------------------------------- */
 
-void FixPlantCellDrying::find_ring_sense()
+void FixPlantCellDrying::measure_rings()
 {
   const tagint *mol = atom->molecule;
   tagint maxmol_local = 0, maxmol = 0;
@@ -378,7 +396,36 @@ void FixPlantCellDrying::find_ring_sense()
     local[mol[i]] += xu[0] * dy - xu[1] * dx;
   }
   MPI_Allreduce(local.data(), ring_sense.data(), maxmol + 1, MPI_DOUBLE, MPI_SUM, world);
-  for (double &sense : ring_sense) sense = sense > 0.0 ? 1.0 : (sense < 0.0 ? -1.0 : 0.0);
+  ring_area.resize(maxmol + 1);
+  for (tagint m = 0; m <= maxmol; m++) {
+    double &sense = ring_sense[m];
+    ring_area[m] = 0.5 * std::fabs(sense);
+    sense = sense > 0.0 ? 1.0 : (sense < 0.0 ? -1.0 : 0.0);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the pair's gradient factor of every cell: kappa = A / sum_i V_i G_i (ring areas measured)
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::update_gradient_factors(bool report)
+{
+  std::vector<double> volumes(ring_area.size(), 0.0), factors(ring_area.size(), 1.0);
+  fluid->virial_volumes(volumes);
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (size_t m = 0; m < factors.size(); m++) {
+    factors[m] = virial_normalisation(ring_area[m], volumes[m]);
+    if (ring_area[m] > 0.0) {
+      lo = MIN(lo, factors[m]);
+      hi = MAX(hi, factors[m]);
+    }
+  }
+  fluid->set_gradient_factors(factors);
+  if (report && comm->me == 0 && lo <= hi)
+    utils::logmesg(lmp,
+                   "Fix plantcell/drying: virial correction: kernel gradients of each cell x "
+                   "A / sum V G = {:.6f} to {:.6f}\n",
+                   lo, hi);
 }
 
 /* ----------------------------------------------------------------------
@@ -435,6 +482,11 @@ void FixPlantCellDrying::ramp_on()
 void FixPlantCellDrying::end_of_step()
 {
   if (stage >= (int) schedule.size()) return;
+  if (virial_correction) {
+    // the cells change shape: the fluid follows its wall
+    measure_rings();
+    update_gradient_factors(false);
+  }
   const std::vector<double> m = metrics();
   const double area = m[ComputePlantCellCell::AREA];
   if (thickness_law == ThicknessLaw::ISOTROPIC && have_reference && x_applied < 1.0)

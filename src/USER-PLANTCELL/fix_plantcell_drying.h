@@ -62,6 +62,7 @@ class FixPlantCellDrying : public Fix {
   bigint max_steps;                     // step cap per stage
   int ramp;                             // increments of x per stage, one per check
   double ambient;                       // pressure outside the wall rings (= pair background)
+  int virial_correction;                // 1: the pair's per-cell gradient normalisation
   FILE *fp;
 
   // state (restart)
@@ -86,9 +87,11 @@ class FixPlantCellDrying : public Fix {
   std::vector<double> before;    // summation densities before a mass change, per local atom
   int comm_stage;                // what pack_forward_comm sends
   std::vector<double> ring_sense;    // per molecule ID: +1 counter-clockwise ring, -1 clockwise
+  std::vector<double> ring_area;     // per molecule ID: area of the wall polygon
 
   bool ring_neighbours(int i, int &prev, int &next) const;
-  void find_ring_sense();
+  void measure_rings();
+  void update_gradient_factors(bool report);
   void apply_stage(double x);
   void ramp_on();
   double stage_x_from() const;

@@ -34,6 +34,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "plantcell_compat.h"
+#include "plantcell_gradient.h"
 #include "plantcell_timestep.h"
 #include "update.h"
 
@@ -685,7 +686,6 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const int ntp1 = atom->ntypes + 1;
-  const double inv_t = inv_thickness;
   const double h_art = w.h, eta_sq = 0.01 * w.h * w.h;
 
   const int inum = l->inum;
@@ -701,6 +701,10 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
     const double mi = rmass ? rmass[i] : mass[itype];
     const double rhoi = rho[i], pri = p_over_rho2[i];
     const tagint moli = mol ? mol[i] : 0;
+    // SPH acts within a cell only: the cell's gradient normalisation is i's
+    const double inv_t = moli < (tagint) gradient_factors.size()
+        ? inv_thickness * gradient_factors[moli]
+        : inv_thickness;
     const unsigned char *same_row = &terms_same[itype * ntp1];
     const unsigned char *other_row = &terms_other[itype * ntp1];
     const double *cutsq_row = cutsq[itype];
@@ -821,6 +825,57 @@ void PairPlantCellSPH::tally_elastic_energy(const NeighList *l)
     if (eflag_global) eng_vdwl += e;
     if (eflag_atom) eatom[i] += e;
   }
+}
+
+/* ----------------------------------------------------------------------
+   virial volume of every cell, sum over its SPH pairs of V_i V_j (-r W') (plantcell_gradient.h),
+   from the pair list; with newton off a pair with a ghost is on both ranks: half on each
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::virial_volumes(std::vector<double> &per_molecule)
+{
+  std::vector<double> local(per_molecule.size(), 0.0);
+  const NeighList *l = external_list ? external_list : list;
+  const double *const *x = atom->x;
+  const double *rho = atom->rho;
+  const double *rmass = atom->rmass_flag ? atom->rmass : nullptr;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const tagint *mol = atom->molecule;
+  const int nlocal = atom->nlocal;
+  const int ntp1 = atom->ntypes + 1;
+  const double inv_t = domain->dimension == 2 ? 1.0 / thickness : 1.0;
+  auto volume = [&](int k) {
+    return (rmass ? rmass[k] : mass[type[k]]) * inv_t / rho[k];
+  };
+  with_kernel(kernel, h, domain->dimension, [&](const auto &w) {
+    for (int ii = 0; ii < l->inum; ii++) {
+      const int i = l->ilist[ii];
+      const tagint moli = mol ? mol[i] : 0;
+      if (moli >= (tagint) local.size() || types[type[i]].role == NO_ROLE) continue;
+      const double vi = volume(i);
+      const unsigned char *same_row = &terms_same[type[i] * ntp1];
+      double sum = 0.0;
+      for (int jj = 0; jj < l->numneigh[i]; jj++) {
+        const int j = l->firstneigh[i][jj] & NEIGHMASK;
+        if ((mol && mol[j] != moli) || !(same_row[type[j]] & SPH)) continue;
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        if (rsq >= w.cutoff_sq) continue;
+        const double r = std::sqrt(rsq);
+        const double v = pair_virial_volume(vi, volume(j), r, w.dwdr(r));
+        sum += (force->newton_pair || j < nlocal) ? v : 0.5 * v;
+      }
+      local[moli] += sum;
+    }
+  });
+  MPI_Allreduce(local.data(), per_molecule.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM,
+                world);
+}
+
+void PairPlantCellSPH::set_gradient_factors(const std::vector<double> &per_molecule)
+{
+  gradient_factors = per_molecule;
 }
 
 /* ---------------------------------------------------------------------- */

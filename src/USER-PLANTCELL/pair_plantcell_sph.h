@@ -44,6 +44,8 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   double smoothing_length() const override { return h; }
   const double *pressure() const override { return atom_pressure; }
   double reference_density(int type) const override { return types[type].rho0; }
+  void virial_volumes(std::vector<double> &per_molecule) override;
+  void set_gradient_factors(const std::vector<double> &per_molecule) override;
 
   enum Role { NO_ROLE = 0, FLUID = 1, WALL = 2 };
   // terms of a type pair, separately for the same cell and for different cells
@@ -84,6 +86,7 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   std::vector<double> alpha_c;                    // alpha * mean sound speed of the type pair
   bool any_artvisc, any_law;
   double inv_thickness;
+  std::vector<double> gradient_factors;    // per molecule ID, set by fix plantcell/drying
   bool info_printed;
   double printed_dt;
   std::vector<double> rho_lo, rho_hi;    // per type: the guard's density bounds

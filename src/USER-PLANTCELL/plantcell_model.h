@@ -12,6 +12,8 @@
 #ifndef LMP_PLANTCELL_MODEL_H
 #define LMP_PLANTCELL_MODEL_H
 
+#include <vector>
+
 namespace LAMMPS_NS {
 class NeighList;
 }
@@ -33,6 +35,12 @@ class FluidModel {
   virtual const double *pressure() const = 0;
   // reference density rho0 of an atom type (mass/volume)
   virtual double reference_density(int type) const = 0;
+  // the virial volume sum_i V_i G_i of every cell's SPH pairs (plantcell_gradient.h), indexed
+  // by molecule ID (0 without IDs; the caller sizes the vector), over all ranks (collective)
+  virtual void virial_volumes(std::vector<double> &per_molecule) = 0;
+  // multiply every kernel gradient of the SPH sums of the cell with molecule ID m by factor[m]
+  // (IDs beyond the vector, or an empty vector: 1)
+  virtual void set_gradient_factors(const std::vector<double> &per_molecule) = 0;
 };
 
 // bond_style plantcell/wall: wall stretching; the drying fix changes the rest state through this
