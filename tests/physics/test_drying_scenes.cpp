@@ -49,19 +49,19 @@ TEST_F(DryingScenes, SevenCellsDryWithTheirCalibratedLaws)
 {
   command(short_schedule("sevencell", 800));
   EXPECT_EQ(evaluate("count(all)"), 5264.0);
-  EXPECT_EQ(evaluate("v_solids"), 0.52);
-  expect_sound_stage(0.52, 0.3);    // measured 0.54 (1 and 2 ranks)
+  EXPECT_EQ(evaluate("v_solids"), 0.49);
+  expect_sound_stage(0.49, 0.3);    // measured 0.54 (1 and 2 ranks)
 }
 
 TEST_F(DryingScenes, UnitCellDriesWithFixedNeighbourhoods)
 {
   command(short_schedule("unitcell", 2000));
   EXPECT_EQ(evaluate("count(all)"), 1980.0);
-  EXPECT_EQ(evaluate("v_solids"), 0.53);
+  EXPECT_EQ(evaluate("v_solids"), 0.50);
   EXPECT_NE(lmp->modify->find_fix("fn"), -1);    // FN-SPH neighbour mode by default
   // the heavier unit-cell particles are less damped: 2000 steps after a 2-increment ramp the
   // fluid still oscillates (dmin 0.25 there; 0.71 or more at the ends of the example's stages)
-  expect_sound_stage(0.53, 0.1);
+  expect_sound_stage(0.50, 0.1);
 }
 
 TEST_F(DryingScenes, ConsistentDensityUsesThePairKernel)

@@ -252,6 +252,8 @@ TEST_F(FixDrying, BadInput)
   EXPECT_THAT(error_of(fix("cell cell kernel gauss")), HasSubstr("unknown kernel 'gauss'"));
   EXPECT_THAT(error_of(fix("cell cell ambient -5")),
               HasSubstr("ambient pressure -5 must be >= 0"));
+  EXPECT_THAT(error_of(fix("cell cell virial_correction maybe")),
+              HasSubstr("virial_correction 'maybe' must be yes or no"));
   EXPECT_THAT(error_of(fix("cell cell colour red")), HasSubstr("unknown keyword 'colour'"));
   EXPECT_THAT(error_of(fix("cell nope") + "run 0"), HasSubstr("compute nope does not exist"));
   EXPECT_THAT(error_of("compute ke all ke\n" + fix("cell ke") + "run 0"),

@@ -1,0 +1,65 @@
+// The turgid-stage wall-force consistency of the drying setup (Wendland C2 kernel at h = 1.2
+// fluid spacings, EOS background pressure 200 kPa with the same ambient pressure on the wall):
+// without fix plantcell/drying's virial correction the SPH fluid transmits only sum V G / A
+// (~0.95) of its ABSOLUTE pressure to the wall, so the wall force falls short by ~10 %, twice the
+// shortfall without a background; with it (plantcell_gradient.h) the background cancels the
+// ambient load and the consistency is that of the gauge turgor alone. The deck's heavy damping
+// (30000 pg/us) relaxes the turgid cell in 6000 steps.
+#include "drying_deck.h"
+#include "plantcell_test.h"
+
+#include <cmath>
+
+using namespace PlantCellTest;
+
+namespace {
+enum { TURGOR = 9, CONSIST = 11, STEPS = 17 };
+
+// the drying deck with the drying examples' fluid: Wendland kernel, background pressure PB
+std::string wendland_deck(double background, const std::string &fix_line)
+{
+  std::string deck = drying_deck(fix_line);
+  const std::string pair = "pair_style plantcell/sph h 6.563 thickness 100.0";
+  const size_t at = deck.find(pair);
+  if (at == std::string::npos) return "";
+  deck.replace(at, pair.size(), pair + " kernel wendland background " + std::to_string(background));
+  return deck;
+}
+
+std::string turgid_stage(double background, bool correction)
+{
+  return wendland_deck(background,
+                       "fix dry fluid plantcell/drying cell cell schedule 1.0 kernel wendland "
+                       "every 200 ke_tol 1e-3 area_tol 1e-5 max_steps 6000 ambient " +
+                           std::to_string(background) + " virial_correction " +
+                           (correction ? "yes" : "no")) +
+      "run 100000\n";
+}
+}    // namespace
+
+class DryingConsistency : public LammpsTest {
+ protected:
+  double consistency(double background, bool correction)
+  {
+    command(turgid_stage(background, correction));
+    EXPECT_GT(evaluate("f_dry[1][" + std::to_string(TURGOR) + "]"), 150.0);    // kPa, turgid
+    return evaluate("f_dry[1][" + std::to_string(CONSIST) + "]");
+  }
+};
+
+TEST_F(DryingConsistency, WithoutTheCorrectionTheBackgroundDoublesTheShortfall)
+{
+  const double c = consistency(200.0, false);
+  EXPECT_LT(c, -0.07);    // -10.3 % measured
+  EXPECT_GT(c, -0.12);
+}
+
+TEST_F(DryingConsistency, WithTheCorrectionTheWallCarriesTheTurgor)
+{
+  EXPECT_LT(std::fabs(consistency(200.0, true)), 0.01);    // 0.7 % measured
+}
+
+TEST_F(DryingConsistency, WithTheCorrectionWithoutBackground)
+{
+  EXPECT_LT(std::fabs(consistency(0.0, true)), 0.01);    // 0.4 % measured
+}
