@@ -19,16 +19,22 @@ sqrt(4A/pi), so D/D0 = sqrt(A/A0); the seed's D (a Feret diameter) equals sqrt(A
 x = 0.4 but not at 0.2 (0.8301 against sqrt(0.6091) = 0.7805), so both are within 5 % there only
 for A/A0 in [0.622, 0.640].
 
-Results (14 Dec 2026; how the example defaults were found; tables in
-doc/src/fix_plantcell_drying.rst "Calibration" and doc/src/Validation_plantcell.rst):
-  singlecell  --var solids 0.50 0.58 --var contraction 0.12 0.16: rms (A, P, R) 2.7 % at the
-              chosen s 0.50, c 0.16 (largest error 5.3 %, R/R0 at 0.2)
-  sevencell   --var solids 0.52 --var contraction 0.16 0.14: largest error 4.64 % at the chosen
-              s 0.52, c 0.16 (A/A0 at 0.2; c 0.14: 5.77 %); --var adhesion 0.0 2.0e6: 4.66 %,
-              4.64 % (no effect: the cells shrink apart)
-  unitcell    --var solids 0.52 0.53 --var contraction 0.15 0.16 --var t_bend 6.0 4.0: largest
-              error 1.51 % at the chosen s 0.53, c 0.15, t_bend 4 um (2.29 % with the seven-cell
-              laws)
+Results (14 Dec 2026, with fix plantcell/integrate and fix plantcell/drying virial_correction yes;
+how the example defaults were found; tables in doc/src/fix_plantcell_drying.rst "Calibration"
+and doc/src/Validation_plantcell.rst):
+  singlecell  --var solids 0.48 0.50 --var contraction 0.16 0.17: rms (A, P, R) 2.80, 2.80, 2.60,
+              2.81 %; the chosen s 0.50, c 0.16 (unchanged) at 2.60 % (largest error 4.4 %,
+              A/A0 at 0.6)
+  sevencell   defaults of the first calibration (s 0.52, c 0.16): 6.45 %; --var solids 0.50
+              0.52 --var contraction 0.17 0.18: 5.04, 6.67, 6.86 %; --var solids 0.49
+              --var contraction 0.17 0.175: 4.67, 4.93 %: chosen s 0.49, c 0.17 (largest error
+              4.67 %, D/D0 at 0.2); --var gamma 1500 1000 (s 0.50, c 0.17): 4.85, 4.76 %
+  unitcell    --var solids 0.50 0.51 --var contraction 0.16 0.17: 2.57, 4.12, 3.49, 4.96 %;
+              --var solids 0.50 --var contraction 0.15 0.16 --var t_bend 3.0 4.0: 0.95, 1.18,
+              2.34, 2.57 %: chosen s 0.50, c 0.15, t_bend 3 um (largest error 0.95 %, R/R0 at 0.4)
+First calibration (fix sph, no virial correction): singlecell s 0.50, c 0.16 (rms 2.7 %);
+sevencell s 0.52, c 0.16 (4.64 %; adhesion 0 and 2e6 fJ: 4.66, 4.64 %); unitcell s 0.53,
+c 0.15, t_bend 4 um (1.51 %).
 
 Usage: tools/calibrate_drying.py [--scene sevencell] [--var NAME V1 V2 ...]... [--max-steps N]
   e.g. tools/calibrate_drying.py --scene sevencell --var solids 0.5 0.52 --var contraction 0.16

@@ -1,5 +1,5 @@
 // fix plantcell/drying through a capped schedule: the stage rows on this communicator equal
-// those of a serial run (MPI_COMM_SELF) to 1e-6.
+// those of a serial run (MPI_COMM_SELF) to 1e-6 (2e-5 with the virial correction).
 #include "drying_deck.h"
 #include "plantcell_test.h"
 
@@ -24,26 +24,41 @@ std::vector<double> stage_rows(LAMMPS_NS::LAMMPS *lmp)
 }
 }    // namespace
 
-class FixDryingMPI : public LammpsTest {};
+class FixDryingMPI : public LammpsTest {
+ protected:
+  void expect_rows_equal_serial(const std::string &extra, double tolerance)
+  {
+    command(drying_deck(capped_fix(extra)) + "run 100000");
+    const std::vector<double> distributed = stage_rows(lmp.get());
+
+    std::vector<double> serial(NSTAGES * NCOL);
+    if (rank() == 0) {
+      std::unique_ptr<LAMMPS_NS::LAMMPS> one(make_lammps(MPI_COMM_SELF));
+      run_commands(one.get(), drying_deck(capped_fix(extra)) + "run 100000");
+      serial = stage_rows(one.get());
+    }
+    MPI_Bcast(serial.data(), (int) serial.size(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    for (int s = 0; s < NSTAGES; s++)
+      for (int c = 0; c < WALLTIME; c++) {
+        const double ref = serial[s * NCOL + c];
+        EXPECT_NEAR(distributed[s * NCOL + c], ref, tolerance * std::max(1.0, std::fabs(ref)))
+            << "stage " << s + 1 << " column " << c + 1;
+      }
+    // the schedule shrank the cell: the comparison is not one of constants
+    EXPECT_LT(serial[3 * NCOL + 2], 0.95);
+  }
+};
 
 TEST_F(FixDryingMPI, StageRowsEqualSerial)
 {
-  command(drying_deck(capped_fix()) + "run 100000");
-  const std::vector<double> distributed = stage_rows(lmp.get());
+  expect_rows_equal_serial("", 1e-6);
+}
 
-  std::vector<double> serial(NSTAGES * NCOL);
-  if (rank() == 0) {
-    std::unique_ptr<LAMMPS_NS::LAMMPS> one(make_lammps(MPI_COMM_SELF));
-    run_commands(one.get(), drying_deck(capped_fix()) + "run 100000");
-    serial = stage_rows(one.get());
-  }
-  MPI_Bcast(serial.data(), (int) serial.size(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
-  for (int s = 0; s < NSTAGES; s++)
-    for (int c = 0; c < WALLTIME; c++) {
-      const double ref = serial[s * NCOL + c];
-      EXPECT_NEAR(distributed[s * NCOL + c], ref, 1e-6 * std::max(1.0, std::fabs(ref)))
-          << "stage " << s + 1 << " column " << c + 1;
-    }
-  // the schedule shrank the cell: the comparison is not one of constants
-  EXPECT_LT(serial[3 * NCOL + 2], 0.95);
+// the per-cell virial volume is a sum over the pair list of every rank (half on each rank for
+// a pair with a ghost when newton is off), reduced in a rank-dependent order: the factors
+// differ in the last bits and the capped stages' rows by up to 6e-6 (measured on 2 and 3 ranks;
+// the pairs across a subdomain boundary counted twice or missed would move it by ~1e-2)
+TEST_F(FixDryingMPI, StageRowsWithTheVirialCorrectionEqualSerial)
+{
+  expect_rows_equal_serial("ambient 50 virial_correction yes", 2e-5);
 }
