@@ -81,10 +81,11 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), schedule({1.0, 0.8, 0.6, 0.4, 0.2}), solids(0.14),
     thickness_law(ThicknessLaw::PLANE_STRAIN), contraction(0.15), stiffening(0.0),
     kernel(KernelKind::CUBIC), ke_tol(1e-3), area_tol(1e-4), max_steps(50000), ramp(10),
-    ambient(0.0), virial_correction(0), fp(nullptr), stage(0), x_applied(1.0), ramp_step(0), stage_start(-1),
-    have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0), ref_roundness(0.0),
-    fresh_mass(0.0), fresh_thickness(0.0), thickness(0.0), convergence(1e-3, 1e-4), cell(nullptr),
-    fluid(nullptr), list(nullptr), stopped_run(false), stage_wall_start(0.0), comm_stage(COMM_MASS)
+    ambient(0.0), virial_correction(0), fp(nullptr), stage(0), x_applied(1.0), ramp_step(0),
+    stage_start(-1), have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0),
+    ref_roundness(0.0), fresh_mass(0.0), fresh_thickness(0.0), thickness(0.0),
+    convergence(1e-3, 1e-4), cell(nullptr), fluid(nullptr), list(nullptr), stopped_run(false),
+    stage_wall_start(0.0), comm_stage(COMM_MASS)
 {
   if (narg < 5 || strcmp(arg[3], "cell") != 0)
     error->all(FLERR,

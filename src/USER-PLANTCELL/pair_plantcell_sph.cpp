@@ -869,8 +869,7 @@ void PairPlantCellSPH::virial_volumes(std::vector<double> &per_molecule)
       local[moli] += sum;
     }
   });
-  MPI_Allreduce(local.data(), per_molecule.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM,
-                world);
+  MPI_Allreduce(local.data(), per_molecule.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
 }
 
 void PairPlantCellSPH::set_gradient_factors(const std::vector<double> &per_molecule)
