@@ -57,9 +57,10 @@ SEED_UNIT = {1.0: (1, 1, 1, 1), 0.8: (0.9408, 0.9699, 0.9699, 1.0001),
              0.2: (0.7619, 0.8728, 0.8729, 0.9999)}
 RESOLUTIONS = {"coarse": 1.5, "default": 1.0, "fine": 0.67}
 MODES = ["aps", "cll", "verlet", "fn"]
-# --scaling: every stage 4 ramp increments 200 steps apart + 200 relaxation steps (1000 of the
-# examples' 8000): the cost per step of every stage, not relaxed metrics
-SCALING_VARS = {"ramp": "4", "max_steps": "1000"}
+# --scaling: every stage 2 us (4 ramp increments 0.4 us apart + 0.4 us of relaxation) instead of
+# the examples' 16 us: the cost per step of every stage, not relaxed metrics
+SCALING_VARS = {"ramp": "4", "stage_time": "2.0"}
+FULL_STAGE_TIME = 16.0    # us, the examples' stage (step cap)
 
 
 class Run:
@@ -307,13 +308,14 @@ def markdown(name, table, ref_run, jobs):
     lines.append("")
     if name == "scaling":
         lines += ["| scene | real cells | atoms | ranks | steps | loop (s) | us per real cell-step "
-                  "| s per real cell and stage (8000 steps) | kB per particle | Pair % | Neigh % | "
+                  "| s per real cell and full stage (16 us) | kB per particle | Pair % | Neigh % | "
                   "Modify % |", "|" + "---|" * 12]
         for r in table:
             lines.append(
                 f"| {r['scene']} | {r['real_cells']} | {r['atoms']} | {r['ranks']} | {r['steps']} "
                 f"| {r['loop_s']:.1f} | {r['us_per_real_cell_step']:.2f} | "
-                f"{r['us_per_real_cell_step'] * 8000e-6:.3f} | {r['kB_per_particle']:.2f} | "
+                f"{r['us_per_real_cell_step'] * 1e-6 * FULL_STAGE_TIME / r['dt_us']:.4f} | "
+                f"{r['kB_per_particle']:.2f} | "
                 f"{100 * r['pair_s'] / r['loop_s']:.0f} | {100 * r['neigh_s'] / r['loop_s']:.1f} | "
                 f"{100 * r['modify_s'] / r['loop_s']:.0f} |")
         return "\n".join(lines) + "\n"
