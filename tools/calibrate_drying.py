@@ -32,6 +32,11 @@ and doc/src/Validation_plantcell.rst):
   unitcell    --var solids 0.50 0.51 --var contraction 0.16 0.17: 2.57, 4.12, 3.49, 4.96 %;
               --var solids 0.50 --var contraction 0.15 0.16 --var t_bend 3.0 4.0: 0.95, 1.18,
               2.34, 2.57 %: chosen s 0.50, c 0.15, t_bend 3 um (largest error 0.95 %, R/R0 at 0.4)
+These grids ran at dt = 0.002 us with the built-in turgor 187 kPa. The examples now run at 0.95 x
+the revised wall-spring limit (dt 0.0055 us, unit cell 0.007 us, stages 16 us) with the built-in
+turgor calibrated to relax to 187 kPa (P_target 199.3, 198.6, 208.8 kPa); with the laws kept the
+largest errors are: singlecell 4.36 % (A/A0 at 0.6), sevencell 4.64 % (D/D0 at 0.2), unitcell
+1.74 % (R/R0 at 0.4).
 First calibration (fix sph, no virial correction): singlecell s 0.50, c 0.16 (rms 2.7 %);
 sevencell s 0.52, c 0.16 (4.64 %; adhesion 0 and 2e6 fJ: 4.66, 4.64 %); unitcell s 0.53,
 c 0.15, t_bend 4 um (1.51 %).
