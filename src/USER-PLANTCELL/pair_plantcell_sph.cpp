@@ -785,6 +785,69 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
   }
 }
 
+/* ----------------------------------------------------------------------
+   PlantCell::FluidModel::density_rate: the continuity sums of eval() alone, for an integrator
+   that advances the density before the forces (fix plantcell/integrate); the kernel gradient is
+   taken at the positions x - lag * vest, the same pairs (same cell, SPH term) as eval()
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::density_rate(double *rate, double lag)
+{
+  const NeighList *l = external_list ? external_list : list;
+  with_kernel(kernel, h, domain->dimension, [&](const auto &w) {
+    continuity_sum(w, l, rate, lag);
+  });
+}
+
+template <class K>
+void PairPlantCellSPH::continuity_sum(const BoundKernel<K> &w, const NeighList *l, double *rate,
+                                      double lag) const
+{
+  const double *const *x = atom->x;
+  const double *const *v = atom->vest;
+  const double *rmass = atom->rmass_flag ? atom->rmass : nullptr;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const tagint *mol = atom->molecule;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const int ntp1 = atom->ntypes + 1;
+  const double inv_t = inv_thickness;
+  const unsigned char *const terms_same_p = terms_same.data();
+  const double cutoff_sq = w.cutoff_sq;
+  const int inum = l->inum;
+  const int *ilist = l->ilist, *numneigh = l->numneigh;
+  int *const *firstneigh = l->firstneigh;
+  for (int i = 0; i < nall; i++) rate[i] = 0.0;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
+    const double xi = x[i][0] - lag * vxi, yi = x[i][1] - lag * vyi, zi = x[i][2] - lag * vzi;
+    const int itype = type[i];
+    const double mi = rmass ? rmass[i] : mass[itype];
+    const tagint moli = mol ? mol[i] : 0;
+    const unsigned char *same_row = terms_same_p + itype * ntp1;
+    double ratei = 0.0;
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      if (!(same_row[jtype] & SPH) || (mol && mol[j] != moli)) continue;
+      const double dvx = vxi - v[j][0], dvy = vyi - v[j][1], dvz = vzi - v[j][2];
+      const double dx = xi - (x[j][0] - lag * v[j][0]), dy = yi - (x[j][1] - lag * v[j][1]),
+                   dz = zi - (x[j][2] - lag * v[j][2]);
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cutoff_sq) continue;
+      const double ddrho = inv_t * (dvx * dx + dvy * dy + dvz * dz) * w.dwdr_over_r(std::sqrt(rsq));
+      ratei += (rmass ? rmass[j] : mass[jtype]) * ddrho;
+      if (newton_pair || j < nlocal) rate[j] += mi * ddrho;
+    }
+    rate[i] += ratei;
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 int PairPlantCellSPH::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,

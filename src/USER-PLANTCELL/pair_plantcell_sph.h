@@ -44,6 +44,7 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   double smoothing_length() const override { return h; }
   const double *pressure() const override { return atom_pressure; }
   double reference_density(int type) const override { return types[type].rho0; }
+  void density_rate(double *rate, double lag) override;
 
   enum Role { NO_ROLE = 0, FLUID = 1, WALL = 2 };
   // terms of a type pair, separately for the same cell and for different cells
@@ -111,6 +112,9 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   template <class K> void dispatch(const PlantCell::BoundKernel<K> &w, const class NeighList *l);
   template <class K, bool ARTVISC, bool LAWS, bool EVFLAG>
   void eval(const PlantCell::BoundKernel<K> &w, const class NeighList *l);
+  template <class K>
+  void continuity_sum(const PlantCell::BoundKernel<K> &w, const class NeighList *l, double *rate,
+                      double lag) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -33,6 +33,11 @@ class FluidModel {
   virtual const double *pressure() const = 0;
   // reference density rho0 of an atom type (mass/volume)
   virtual double reference_density(int type) const = 0;
+  // continuity rate of every SPH atom, drho_i/dt = (1/T) sum_j m_j (v_i - v_j) . grad_i W_ij, with
+  // v = atom->vest and W at the positions x - lag * vest (lag = dt/2: the midpoint of the drift
+  // x(t) -> x(t+dt) with velocity vest), into rate[0, nlocal + nghost) (zeroed first); with
+  // newton_pair the ghost entries are partial sums for the caller to reverse-communicate
+  virtual void density_rate(double *rate, double lag) = 0;
 };
 
 // bond_style plantcell/wall: wall stretching; the drying fix changes the rest state through this
