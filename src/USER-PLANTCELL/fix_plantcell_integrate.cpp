@@ -1,24 +1,33 @@
 /* ----------------------------------------------------------------------
    USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
 
-   fix plantcell/integrate: velocity Verlet for SPH particles (x, v, rho) with the density at the
-   force evaluation predicted to the full step. LAMMPS's fix sph evaluates the forces at
-   x(t+dt) with rho(t+dt/2): the pressure lags the positions by half a step, which makes the
-   scheme first order in dt for the energy and anti-damps acoustic modes (an undamped turgid cell
-   gains energy exponentially at time steps well below the acoustic limit). Here
-     initial: rho* = rho(t) + dt drho(t);  v(t+dt/2) = v(t) + dt/2 a(t);  x(t+dt) = x + dt v(t+dt/2)
-              vest = v(t) + dt a(t) (the velocity the SPH forces use, as fix sph)
-     forces at x(t+dt), rho*, vest  ->  a(t+dt), drho(t+dt)
-     final:   rho(t+dt) = rho(t) + dt/2 (drho(t) + drho(t+dt));  v(t+dt) = v(t+dt/2) + dt/2 a(t+dt)
-   which is second order (trapezoidal density, predicted for the forces).
+   fix plantcell/integrate: velocity Verlet for SPH particles in which the density is advanced
+   like a position, from the drift velocity, before the forces:
+     initial:   v(t+dt/2) = v(t) + dt/2 a(t);  x(t+dt) = x(t) + dt v(t+dt/2)
+     pre_force: rho(t+dt) = rho(t) + dt drho/dt[x(t+dt/2), v(t+dt/2)]   (continuity sums of the
+                pair at the midpoint of the drift: the midpoint rule)
+                vest = v(t+dt/2) + dt/2 a(t)  (the v(t+dt) the viscous forces use, as fix sph)
+     forces at x(t+dt), rho(t+dt), vest  ->  a(t+dt)
+     final:     v(t+dt) = v(t+dt/2) + dt/2 a(t+dt)
+   Time-reversible and second order, like Verlet for (x, rho) as positions: the acoustic modes
+   keep their energy. A scheme with one pair pass per step must predict the density for the
+   forces (its rate needs the new velocities, which need the forces); predictor schemes
+   anti-damp the acoustic modes: fix sph (half-step density, first order), and the earlier
+   version of this fix (rho(t) + dt drho(t), trapezoidal corrector), whose energy gain grew as
+   omega^4 dt^3 and was larger than the viscous loss for stiff fluids (bulk modulus x100 at half
+   its acoustic limit). The extra pass is the continuity sum alone (FluidModel::density_rate).
 ------------------------------------------------------------------------- */
 
 #include "fix_plantcell_integrate.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "pair.h"
+#include "plantcell_compat.h"
+#include "plantcell_model.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -27,7 +36,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixPlantCellIntegrate::FixPlantCellIntegrate(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), drho_start(nullptr)
+    Fix(lmp, narg, arg), fluid(nullptr), half_kick(nullptr), rate(nullptr), nmax_rate(0)
 {
   if (narg != 3)
     error->all(FLERR,
@@ -36,7 +45,9 @@ FixPlantCellIntegrate::FixPlantCellIntegrate(LAMMPS *lmp, int narg, char **arg) 
   if (!atom->rho_flag || !atom->vest_flag)
     error->all(FLERR, "Fix plantcell/integrate requires atom_style sph (or hybrid ... sph)");
   time_integrate = 1;
-  maxexchange = 1;
+  maxexchange = 3;
+  comm_forward = 4;
+  comm_reverse = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
 }
@@ -46,7 +57,8 @@ FixPlantCellIntegrate::FixPlantCellIntegrate(LAMMPS *lmp, int narg, char **arg) 
 FixPlantCellIntegrate::~FixPlantCellIntegrate()
 {
   atom->delete_callback(id, Atom::GROW);
-  memory->destroy(drho_start);
+  memory->destroy(half_kick);
+  memory->destroy(rate);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -65,6 +77,14 @@ void FixPlantCellIntegrate::init()
                "Fix plantcell/integrate requires a unit style with ftm2v = 1 (lj, si, cgs, "
                "micro, nano); this run has units {}",
                update->unit_style);
+  // the pair style itself or a unique plantcell/sph sub-style of pair hybrid
+  fluid = dynamic_cast<PlantCell::FluidModel *>(force->pair);
+  if (!fluid && force->pair)
+    fluid = dynamic_cast<PlantCell::FluidModel *>(force->pair_match("plantcell/sph", 1));
+  if (!fluid)
+    error->all(FLERR,
+               "Fix plantcell/integrate requires pair_style plantcell/sph (its continuity sums "
+               "advance the density)");
   reset_dt();
 }
 
@@ -92,20 +112,43 @@ void FixPlantCellIntegrate::setup_pre_force(int)
 void FixPlantCellIntegrate::initial_integrate(int)
 {
   double **x = atom->x, **v = atom->v, **f = atom->f, **vest = atom->vest;
-  double *rho = atom->rho, *drho = atom->drho;
   const double *rmass = atom->rmass, *mass = atom->mass;
   const int *type = atom->type, *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
-    drho_start[i] = drho[i];
-    rho[i] += dtv * drho[i];    // predicted to the full step for the force evaluation
     for (int d = 0; d < 3; d++) {
-      vest[i][d] = v[i][d] + 2.0 * dtfm * f[i][d];
-      v[i][d] += dtfm * f[i][d];
+      half_kick[i][d] = dtfm * f[i][d];
+      v[i][d] += half_kick[i][d];
       x[i][d] += dtv * v[i][d];
+      vest[i][d] = v[i][d];    // the drift velocity, sent to the ghosts with x
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   after the communication of x and vest: the density over the drift, then vest = v(t+dt)
+   estimated for the forces; ghosts get both
+------------------------------------------------------------------------- */
+
+void FixPlantCellIntegrate::pre_force(int)
+{
+  if (atom->nmax > nmax_rate) {
+    nmax_rate = atom->nmax;
+    memory->destroy(rate);
+    memory->create(rate, nmax_rate, "plantcell/integrate:rate");
+  }
+  fluid->density_rate(rate, 0.5 * dtv);
+  if (force->newton_pair) PlantCellCompat::reverse_comm(comm, this);
+  double **v = atom->v, **vest = atom->vest;
+  double *rho = atom->rho;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    rho[i] += dtv * rate[i];
+    for (int d = 0; d < 3; d++) vest[i][d] = v[i][d] + half_kick[i][d];
+  }
+  PlantCellCompat::forward_comm(comm, this);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -113,14 +156,11 @@ void FixPlantCellIntegrate::initial_integrate(int)
 void FixPlantCellIntegrate::final_integrate()
 {
   double **v = atom->v, **f = atom->f;
-  double *rho = atom->rho, *drho = atom->drho;
   const double *rmass = atom->rmass, *mass = atom->mass;
   const int *type = atom->type, *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
-    // trapezoidal density: the predictor's full Euler step is replaced by the average rate
-    rho[i] += dtf * (drho[i] - drho_start[i]);
     for (int d = 0; d < 3; d++) v[i][d] += dtfm * f[i][d];
   }
 }
@@ -129,27 +169,65 @@ void FixPlantCellIntegrate::final_integrate()
 
 double FixPlantCellIntegrate::memory_usage()
 {
-  return (double) atom->nmax * sizeof(double);
+  return 3.0 * atom->nmax * sizeof(double) + (double) nmax_rate * sizeof(double);
 }
 
 void FixPlantCellIntegrate::grow_arrays(int nmax)
 {
-  memory->grow(drho_start, nmax, "plantcell/integrate:drho_start");
+  memory->grow(half_kick, nmax, 3, "plantcell/integrate:half_kick");
 }
 
 void FixPlantCellIntegrate::copy_arrays(int i, int j, int)
 {
-  drho_start[j] = drho_start[i];
+  for (int d = 0; d < 3; d++) half_kick[j][d] = half_kick[i][d];
 }
 
 int FixPlantCellIntegrate::pack_exchange(int i, double *buf)
 {
-  buf[0] = drho_start[i];
-  return 1;
+  for (int d = 0; d < 3; d++) buf[d] = half_kick[i][d];
+  return 3;
 }
 
 int FixPlantCellIntegrate::unpack_exchange(int nlocal, double *buf)
 {
-  drho_start[nlocal] = buf[0];
-  return 1;
+  for (int d = 0; d < 3; d++) half_kick[nlocal][d] = buf[d];
+  return 3;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixPlantCellIntegrate::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  const double *rho = atom->rho;
+  double **vest = atom->vest;
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int i = list[k];
+    buf[m++] = rho[i];
+    for (int d = 0; d < 3; d++) buf[m++] = vest[i][d];
+  }
+  return m;
+}
+
+void FixPlantCellIntegrate::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *rho = atom->rho;
+  double **vest = atom->vest;
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    rho[i] = buf[m++];
+    for (int d = 0; d < 3; d++) vest[i][d] = buf[m++];
+  }
+}
+
+int FixPlantCellIntegrate::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) buf[m++] = rate[i];
+  return m;
+}
+
+void FixPlantCellIntegrate::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  for (int k = 0; k < n; k++) rate[list[k]] += buf[k];
 }

@@ -13,6 +13,10 @@ FixStyle(plantcell/integrate,FixPlantCellIntegrate);
 
 #include "fix.h"
 
+namespace PlantCell {
+class FluidModel;
+}
+
 namespace LAMMPS_NS {
 
 class FixPlantCellIntegrate : public Fix {
@@ -23,6 +27,7 @@ class FixPlantCellIntegrate : public Fix {
   void init() override;
   void setup_pre_force(int) override;
   void initial_integrate(int) override;
+  void pre_force(int) override;
   void final_integrate() override;
   void reset_dt() override;
   double memory_usage() override;
@@ -31,10 +36,17 @@ class FixPlantCellIntegrate : public Fix {
   void copy_arrays(int, int, int) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(int, double *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
 
  private:
   double dtv, dtf;
-  double *drho_start;    // drho at the start of the step, carried through a mid-step exchange
+  PlantCell::FluidModel *fluid;    // pair plantcell/sph: the continuity sums
+  double **half_kick;    // dt/2 a(t) of the step, carried through a mid-step exchange
+  double *rate;          // drho/dt over the drift, local + ghost atoms
+  int nmax_rate;
 };
 
 }    // namespace LAMMPS_NS
