@@ -44,6 +44,7 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   double smoothing_length() const override { return h; }
   const double *pressure() const override { return atom_pressure; }
   double reference_density(int type) const override { return types[type].rho0; }
+  void density_rate(double *rate, double lag) override;
   void virial_volumes(std::vector<double> &per_molecule) override;
   void set_gradient_factors(const std::vector<double> &per_molecule) override;
 
@@ -114,6 +115,16 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   template <class K> void dispatch(const PlantCell::BoundKernel<K> &w, const class NeighList *l);
   template <class K, bool ARTVISC, bool LAWS, bool EVFLAG>
   void eval(const PlantCell::BoundKernel<K> &w, const class NeighList *l);
+  // the factor of the kernel gradients of the SPH sums of cell m: 1/T (2-D slab) times the cell's
+  // gradient normalisation (SPH acts within a cell only, so one factor per pair: i's)
+  double sph_scale(tagint m) const
+  {
+    return m < (tagint) gradient_factors.size() ? inv_thickness * gradient_factors[m]
+                                                : inv_thickness;
+  }
+  template <class K>
+  void continuity_sum(const PlantCell::BoundKernel<K> &w, const class NeighList *l, double *rate,
+                      double lag) const;
 };
 
 }    // namespace LAMMPS_NS

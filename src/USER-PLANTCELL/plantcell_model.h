@@ -41,6 +41,11 @@ class FluidModel {
   // multiply every kernel gradient of the SPH sums of the cell with molecule ID m by factor[m]
   // (IDs beyond the vector, or an empty vector: 1)
   virtual void set_gradient_factors(const std::vector<double> &per_molecule) = 0;
+  // continuity rate of every SPH atom, drho_i/dt = (1/T) sum_j m_j (v_i - v_j) . grad_i W_ij, with
+  // v = atom->vest and W at the positions x - lag * vest (lag = dt/2: the midpoint of the drift
+  // x(t) -> x(t+dt) with velocity vest), into rate[0, nlocal + nghost) (zeroed first); with
+  // newton_pair the ghost entries are partial sums for the caller to reverse-communicate
+  virtual void density_rate(double *rate, double lag) = 0;
 };
 
 // bond_style plantcell/wall: wall stretching; the drying fix changes the rest state through this
