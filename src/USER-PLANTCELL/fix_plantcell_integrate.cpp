@@ -12,10 +12,12 @@
    Time-reversible and second order, like Verlet for (x, rho) as positions: the acoustic modes
    keep their energy. A scheme with one pair pass per step must predict the density for the
    forces (its rate needs the new velocities, which need the forces); predictor schemes
-   anti-damp the acoustic modes: fix sph (half-step density, first order), and the earlier
-   version of this fix (rho(t) + dt drho(t), trapezoidal corrector), whose energy gain grew as
-   omega^4 dt^3 and was larger than the viscous loss for stiff fluids (bulk modulus x100 at half
-   its acoustic limit). The extra pass is the continuity sum alone (FluidModel::density_rate).
+   anti-damp the acoustic modes: fix sph (half-step density, first order), and `scheme
+   predictor` of this fix (rho(t) + dt drho(t), trapezoidal corrector, second order), whose
+   energy gain grows as omega^4 dt^3 and is larger than the viscous loss for stiff fluids (bulk
+   modulus x100 at half its acoustic limit). The extra pass of `scheme midpoint` (the default) is
+   the continuity sum alone (FluidModel::density_rate); `scheme predictor` saves it where
+   damping outweighs the anti-damping (the damped drying scenes).
 ------------------------------------------------------------------------- */
 
 #include "fix_plantcell_integrate.h"
@@ -30,22 +32,36 @@
 #include "plantcell_model.h"
 #include "update.h"
 
+#include <cstring>
+
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
 /* ---------------------------------------------------------------------- */
 
 FixPlantCellIntegrate::FixPlantCellIntegrate(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), fluid(nullptr), half_kick(nullptr), rate(nullptr), nmax_rate(0)
+    Fix(lmp, narg, arg), scheme(MIDPOINT), fluid(nullptr), half_kick(nullptr),
+    drho_start(nullptr), rate(nullptr), nmax_rate(0)
 {
-  if (narg != 3)
+  if (narg != 3 && narg != 5)
     error->all(FLERR,
                "Illegal fix plantcell/integrate command: expected 'fix ID group "
-               "plantcell/integrate' (no arguments)");
+               "plantcell/integrate [scheme midpoint|predictor]'");
+  if (narg == 5) {
+    if (strcmp(arg[3], "scheme") != 0)
+      error->all(FLERR, "Fix plantcell/integrate: unknown keyword '{}' (scheme)", arg[3]);
+    if (strcmp(arg[4], "midpoint") == 0)
+      scheme = MIDPOINT;
+    else if (strcmp(arg[4], "predictor") == 0)
+      scheme = PREDICTOR;
+    else
+      error->all(FLERR, "Fix plantcell/integrate: scheme '{}' must be midpoint or predictor",
+                 arg[4]);
+  }
   if (!atom->rho_flag || !atom->vest_flag)
     error->all(FLERR, "Fix plantcell/integrate requires atom_style sph (or hybrid ... sph)");
   time_integrate = 1;
-  maxexchange = 3;
+  maxexchange = 4;
   comm_forward = 4;
   comm_reverse = 1;
   grow_arrays(atom->nmax);
@@ -58,6 +74,7 @@ FixPlantCellIntegrate::~FixPlantCellIntegrate()
 {
   atom->delete_callback(id, Atom::GROW);
   memory->destroy(half_kick);
+  memory->destroy(drho_start);
   memory->destroy(rate);
 }
 
@@ -81,7 +98,7 @@ void FixPlantCellIntegrate::init()
   fluid = dynamic_cast<PlantCell::FluidModel *>(force->pair);
   if (!fluid && force->pair)
     fluid = dynamic_cast<PlantCell::FluidModel *>(force->pair_match("plantcell/sph", 1));
-  if (!fluid)
+  if (!fluid && scheme == MIDPOINT)
     error->all(FLERR,
                "Fix plantcell/integrate requires pair_style plantcell/sph (its continuity sums "
                "advance the density)");
@@ -112,8 +129,24 @@ void FixPlantCellIntegrate::setup_pre_force(int)
 void FixPlantCellIntegrate::initial_integrate(int)
 {
   double **x = atom->x, **v = atom->v, **f = atom->f, **vest = atom->vest;
+  double *rho = atom->rho, *drho = atom->drho;
   const double *rmass = atom->rmass, *mass = atom->mass;
   const int *type = atom->type, *mask = atom->mask;
+  if (scheme == PREDICTOR) {
+    // the density the forces see predicted to the full step; vest = v(t) + dt a(t), as fix sph
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
+      drho_start[i] = drho[i];
+      rho[i] += dtv * drho[i];
+      for (int d = 0; d < 3; d++) {
+        vest[i][d] = v[i][d] + 2.0 * dtfm * f[i][d];
+        v[i][d] += dtfm * f[i][d];
+        x[i][d] += dtv * v[i][d];
+      }
+    }
+    return;
+  }
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
@@ -133,6 +166,7 @@ void FixPlantCellIntegrate::initial_integrate(int)
 
 void FixPlantCellIntegrate::pre_force(int)
 {
+  if (scheme == PREDICTOR) return;
   if (atom->nmax > nmax_rate) {
     nmax_rate = atom->nmax;
     memory->destroy(rate);
@@ -156,11 +190,16 @@ void FixPlantCellIntegrate::pre_force(int)
 void FixPlantCellIntegrate::final_integrate()
 {
   double **v = atom->v, **f = atom->f;
+  double *rho = atom->rho;
+  const double *drho = atom->drho;
   const double *rmass = atom->rmass, *mass = atom->mass;
   const int *type = atom->type, *mask = atom->mask;
+  const bool predictor = scheme == PREDICTOR;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
+    // predictor: the trapezoidal density replaces the full Euler step of the prediction
+    if (predictor) rho[i] += dtf * (drho[i] - drho_start[i]);
     for (int d = 0; d < 3; d++) v[i][d] += dtfm * f[i][d];
   }
 }
@@ -169,29 +208,33 @@ void FixPlantCellIntegrate::final_integrate()
 
 double FixPlantCellIntegrate::memory_usage()
 {
-  return 3.0 * atom->nmax * sizeof(double) + (double) nmax_rate * sizeof(double);
+  return 4.0 * atom->nmax * sizeof(double) + (double) nmax_rate * sizeof(double);
 }
 
 void FixPlantCellIntegrate::grow_arrays(int nmax)
 {
   memory->grow(half_kick, nmax, 3, "plantcell/integrate:half_kick");
+  memory->grow(drho_start, nmax, "plantcell/integrate:drho_start");
 }
 
 void FixPlantCellIntegrate::copy_arrays(int i, int j, int)
 {
   for (int d = 0; d < 3; d++) half_kick[j][d] = half_kick[i][d];
+  drho_start[j] = drho_start[i];
 }
 
 int FixPlantCellIntegrate::pack_exchange(int i, double *buf)
 {
   for (int d = 0; d < 3; d++) buf[d] = half_kick[i][d];
-  return 3;
+  buf[3] = drho_start[i];
+  return 4;
 }
 
 int FixPlantCellIntegrate::unpack_exchange(int nlocal, double *buf)
 {
   for (int d = 0; d < 3; d++) half_kick[nlocal][d] = buf[d];
-  return 3;
+  drho_start[nlocal] = buf[3];
+  return 4;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -42,9 +42,11 @@ class FixPlantCellIntegrate : public Fix {
   void unpack_reverse_comm(int, int *, double *) override;
 
  private:
+  enum Scheme { MIDPOINT, PREDICTOR } scheme;
   double dtv, dtf;
-  PlantCell::FluidModel *fluid;    // pair plantcell/sph: the continuity sums
+  PlantCell::FluidModel *fluid;    // pair plantcell/sph: the continuity sums (midpoint)
   double **half_kick;    // dt/2 a(t) of the step, carried through a mid-step exchange
+  double *drho_start;    // drho(t) of the step (predictor)
   double *rate;          // drho/dt over the drift, local + ghost atoms
   int nmax_rate;
 };

@@ -1,7 +1,7 @@
 // fix plantcell/integrate: the undamped turgid single cell keeps its energy (only the Morris
 // viscosity dissipates), independently of the time step, where LAMMPS's fix sph (forces with the
 // half-step density) gains energy; also for a stiff fluid (bulk modulus x100) up to the printed
-// acoustic limit, where the earlier predictor-corrector version of the fix gained energy.
+// acoustic limit, where scheme predictor (one pair pass per step) gains energy.
 #include "plantcell_test.h"
 #include "singlecell_deck.h"
 
@@ -36,6 +36,11 @@ TEST_F(Integrate, EnergyIsConservedUpToViscousDissipationAtEveryTimeStep)
   EXPECT_GT(coarse, -0.02);
   EXPECT_NEAR(coarse, fine, 1e-4);
 
+  // scheme predictor (one pair pass per step) on this cell: the same viscous loss
+  lmp.reset(make_lammps(MPI_COMM_WORLD));
+  const double predictor = energy_change("plantcell/integrate scheme predictor", 0.002, 20000);
+  EXPECT_NEAR(predictor, coarse, 1e-4);
+
   // LAMMPS's fix sph on the same cell gains energy, more at the larger step (first order)
   lmp.reset(make_lammps(MPI_COMM_WORLD));
   const double sph = energy_change("sph", 0.002, 20000);
@@ -47,7 +52,8 @@ TEST_F(Integrate, EnergyIsConservedUpToViscousDissipationAtEveryTimeStep)
 // at `fraction` of the acoustic limit
 class StiffIntegrate : public LammpsTest {
  protected:
-  double energy_change(double fraction, double viscosity, double time)
+  double energy_change(double fraction, double viscosity, double time,
+                       const std::string &scheme = "midpoint")
   {
     const double K = 1.9e6, h = 6.563;                          // kPa, um
     // a whole number of steps of about fraction x 0.25 h/c (rho0 = 1 pg/um^3) in `time`
@@ -58,6 +64,9 @@ class StiffIntegrate : public LammpsTest {
     const std::string mu = std::to_string(viscosity);
     std::string deck = singlecell_deck("neighbor 1.0 bin\nneigh_modify every 1 delay 0 check yes");
     deck.replace(deck.find("timestep 0.002"), 14, std::string("timestep ") + dt);
+    const std::string line = "fix integrate all plantcell/integrate\n";
+    deck.replace(deck.find(line), line.size(), line.substr(0, line.size() - 1) + " scheme " +
+                 scheme + "\n");
     // the masses follow the turgid density of this fluid
     deck.replace(deck.find("density 1.00984"), 15, std::string("density ") + rho);
     command(deck + "pair_coeff 1 1 fluid 1.0 1.9e6 viscosity " + mu + "\npair_coeff 2 2 wall 1.0 " +
@@ -80,6 +89,10 @@ TEST_F(StiffIntegrate, InviscidEnergyErrorIsBoundedAndSecondOrder)
   EXPECT_LT(std::fabs(coarse), 1e-6);
   // second order: halving dt divides the error by 4 (a first-order error would halve it)
   EXPECT_LT(std::fabs(fine), 0.35 * std::fabs(coarse));
+  // scheme predictor anti-damps the acoustic modes of this fluid: it gains energy (measured
+  // +2.0e-4 in 10 us at 0.475 x): the reason midpoint is the default
+  lmp.reset(make_lammps(MPI_COMM_WORLD));
+  EXPECT_GT(energy_change(0.475, 0.0, 10.0, "predictor"), 1e-5);
 }
 
 TEST_F(StiffIntegrate, ViscousLossIsIndependentOfTheTimeStep)
@@ -101,7 +114,11 @@ TEST_F(Integrate, BadInput)
   lmp.reset(make_lammps(MPI_COMM_WORLD));
   command("units micro\natom_style sph\nregion box block 0 10 0 10 0 10\ncreate_box 1 box");
   EXPECT_THAT(error_of("fix i all plantcell/integrate extra"),
-              ::testing::HasSubstr("plantcell/integrate' (no arguments)"));
+              ::testing::HasSubstr("plantcell/integrate [scheme midpoint|predictor]'"));
+  EXPECT_THAT(error_of("fix i all plantcell/integrate density midpoint"),
+              ::testing::HasSubstr("unknown keyword 'density' (scheme)"));
+  EXPECT_THAT(error_of("fix i all plantcell/integrate scheme euler"),
+              ::testing::HasSubstr("scheme 'euler' must be midpoint or predictor"));
   command("mass 1 1.0\ncreate_atoms 1 single 5 5 5\npair_style zero 1.0\npair_coeff * *\n"
           "fix i all plantcell/integrate");
   EXPECT_THAT(error_of("run 0 post no"),
