@@ -370,8 +370,8 @@ def plots(name, runs, results, table, reference, ref_label, out):
     if name != "scaling":
         fig, ax = plt.subplots(figsize=(7, 5))
         for r in table:
-            if r.get("err_ref_max") is None or r["run"] == ref_label:
-                continue    # the reference itself has no error
+            if r.get("err_ref_max") is None or r["err_ref_max"] == 0.0:
+                continue    # the reference and the other modes of its scene: no error
             face = colours[r["mode"]] if "unit" in r["scene"] else "none"
             ax.scatter(r["loop_s"], max(100 * r["err_ref_max"], 1e-3), marker=markers[r["resolution"]],
                        edgecolors=colours[r["mode"]], facecolors=face, s=50)
@@ -387,7 +387,8 @@ def plots(name, runs, results, table, reference, ref_label, out):
         ax.set_xlabel("LAMMPS loop time of the full drying schedule (s, 1 core)")
         ax.set_ylabel("largest stage error against the reference (%)")
         ax.set_title(f"Error against run time (filled: unit cells; open: real cells)\n"
-                     f"reference: {ref_label}", fontsize=9)
+                     f"reference: {ref_label} (its other neighbour modes give the same rows)",
+                     fontsize=9)
         ax.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(os.path.join(out, "pareto.png"), dpi=120)
