@@ -415,7 +415,12 @@ void FixPlantCellDrying::update_gradient_factors(bool report)
   fluid->virial_volumes(volumes);
   double lo = HUGE_VAL, hi = -HUGE_VAL;
   for (size_t m = 0; m < factors.size(); m++) {
-    factors[m] = virial_normalisation(ring_area[m], volumes[m]);
+    // quantised to 2^-30: the areas and volumes are reduced over the ranks in a rank-dependent
+    // order, and their last-bit differences, fed back through the forces, would make the stage
+    // rows depend on the number of ranks (by up to 6e-6 over a capped schedule)
+    factors[m] = std::ldexp(std::round(std::ldexp(virial_normalisation(ring_area[m], volumes[m]),
+                                                  30)),
+                            -30);
     if (ring_area[m] > 0.0) {
       lo = MIN(lo, factors[m]);
       hi = MAX(hi, factors[m]);

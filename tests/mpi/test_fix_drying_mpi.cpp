@@ -1,5 +1,5 @@
 // fix plantcell/drying through a capped schedule: the stage rows on this communicator equal
-// those of a serial run (MPI_COMM_SELF) to 1e-6 (2e-5 with the virial correction).
+// those of a serial run (MPI_COMM_SELF) to 1e-6, also with the virial correction.
 #include "drying_deck.h"
 #include "plantcell_test.h"
 
@@ -55,10 +55,11 @@ TEST_F(FixDryingMPI, StageRowsEqualSerial)
 }
 
 // the per-cell virial volume is a sum over the pair list of every rank (half on each rank for
-// a pair with a ghost when newton is off), reduced in a rank-dependent order: the factors
-// differ in the last bits and the capped stages' rows by up to 6e-6 (measured on 2 and 3 ranks;
-// the pairs across a subdomain boundary counted twice or missed would move it by ~1e-2)
+// a pair with a ghost when newton is off), reduced in a rank-dependent order: the factors are
+// quantised so that their last-bit differences do not reach the dynamics (unquantised the rows
+// differed by up to 6e-6 on 2 and 3 ranks; pairs across a subdomain boundary counted twice or
+// missed would move them by ~1e-2)
 TEST_F(FixDryingMPI, StageRowsWithTheVirialCorrectionEqualSerial)
 {
-  expect_rows_equal_serial("ambient 50 virial_correction yes", 2e-5);
+  expect_rows_equal_serial("ambient 50 virial_correction yes", 1e-6);
 }
