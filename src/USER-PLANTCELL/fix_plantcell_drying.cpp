@@ -221,7 +221,21 @@ FixPlantCellDrying::~FixPlantCellDrying()
 
 int FixPlantCellDrying::setmask()
 {
-  return END_OF_STEP | (ambient > 0.0 ? POST_FORCE : 0);
+  // PRE_FORCE only for setup_pre_force: the factors of the setup forces (pre_force is empty)
+  return END_OF_STEP | (ambient > 0.0 ? POST_FORCE : 0) | (virial_correction ? PRE_FORCE : 0);
+}
+
+/* ----------------------------------------------------------------------
+   the gradient factors before the setup forces, from the current state (after read_restart the
+   pair style starts without them; an uninterrupted run measured the same state at its last
+   check)
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::setup_pre_force(int)
+{
+  if (stage >= (int) schedule.size()) return;
+  measure_rings();
+  update_gradient_factors(true);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -343,9 +357,10 @@ void FixPlantCellDrying::setup(int)
     convergence.start();
     ramp_on();
   }
-  if (ambient > 0.0 || virial_correction) measure_rings();
-  if (ambient > 0.0) post_force(0);
-  if (virial_correction) update_gradient_factors(true);
+  if (ambient > 0.0) {
+    measure_rings();
+    post_force(0);
+  }
 }
 
 /* ----------------------------------------------------------------------

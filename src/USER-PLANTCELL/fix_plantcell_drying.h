@@ -40,6 +40,8 @@ class FixPlantCellDrying : public Fix {
   void init() override;
   void init_list(int, class NeighList *) override;
   void setup(int) override;
+  void setup_pre_force(int) override;
+  void pre_force(int) override {}
   void post_force(int) override;
   void end_of_step() override;
   void post_run() override;

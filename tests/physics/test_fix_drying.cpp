@@ -26,6 +26,31 @@ enum { STAGE, X, AREA, DIAM, PERIM, ROUND, ELONG, COMPACT, TURGOR, DENSITY, CONS
 
 class FixDrying : public LammpsTest {
  protected:
+  // the stage rows of a schedule interrupted in stage 3 (after 1000 steps) and continued from a
+  // restart file equal those of the uninterrupted run to 1e-6
+  void expect_restart_continues(const std::string &extra)
+  {
+    // the reference run also breaks at step 1000 (a setup re-builds the neighbour lists and
+    // re-sorts the atoms, as read_restart does): the clumping fluid of the later stages amplifies
+    // the round-off of another summation order beyond 1e-6
+    command(drying_deck(capped_fix(extra)));
+    command("run 1000\nrun 100000");
+    const auto straight = rows(4);
+
+    const std::string file = "fix_drying_test.restart";
+    auto first = std::unique_ptr<LAMMPS_NS::LAMMPS>(make_lammps(MPI_COMM_WORLD));
+    run_commands(first.get(), drying_deck(capped_fix(extra)) + "run 1000\nwrite_restart " + file);
+    first.reset();
+    lmp.reset(make_lammps(MPI_COMM_WORLD));
+    command("read_restart " + file + "\nfix integrate all plantcell/integrate\nfix plane all enforce2d\n" +
+            drying_setup() + "group fluid type 1\n" + capped_fix(extra) + "\nrun 100000");
+    const auto resumed = rows(4);
+    for (int s = 0; s < 4; s++)
+      for (int c = 0; c < WALLTIME; c++)
+        EXPECT_NEAR(resumed[s][c], straight[s][c], 1e-6 * std::max(1.0, std::fabs(straight[s][c])))
+            << extra << " stage " << s + 1 << " column " << c + 1;
+    if (rank() == 0) std::remove(file.c_str());
+  }
   std::vector<std::vector<double>> rows(int nstages)
   {
     std::vector<std::vector<double>> r(nstages, std::vector<double>(NCOL));
@@ -192,27 +217,14 @@ TEST_F(FixDrying, IsotropicThicknessFollowsTheArea)
 
 TEST_F(FixDrying, RestartContinuesTheScheduleIdentically)
 {
-  // the reference run also breaks at step 1000 (a setup re-builds the neighbour lists and
-  // re-sorts the atoms, as read_restart does): the clumping fluid of the later stages amplifies
-  // the round-off of another summation order beyond 1e-6
-  command(drying_deck(capped_fix()));
-  command("run 1000\nrun 100000");
-  const auto straight = rows(4);
+  expect_restart_continues("");
+}
 
-  // the same schedule, interrupted in stage 3 (after 1000 steps) and continued from a restart
-  const std::string file = "fix_drying_test.restart";
-  auto first = std::unique_ptr<LAMMPS_NS::LAMMPS>(make_lammps(MPI_COMM_WORLD));
-  run_commands(first.get(), drying_deck(capped_fix()) + "run 1000\nwrite_restart " + file);
-  first.reset();
-  lmp.reset(make_lammps(MPI_COMM_WORLD));
-  command("read_restart " + file + "\nfix integrate all plantcell/integrate\nfix plane all enforce2d\n" +
-          drying_setup() + "group fluid type 1\n" + capped_fix() + "\nrun 100000");
-  const auto resumed = rows(4);
-  for (int s = 0; s < 4; s++)
-    for (int c = 0; c < WALLTIME; c++)
-      EXPECT_NEAR(resumed[s][c], straight[s][c], 1e-6 * std::max(1.0, std::fabs(straight[s][c])))
-          << "stage " << s + 1 << " column " << c + 1;
-  if (rank() == 0) std::remove(file.c_str());
+// the per-cell gradient factors are measured again at the setup of the continued run from the
+// restored state, as the uninterrupted run measures them at its check of that step
+TEST_F(FixDrying, RestartWithTheVirialCorrectionContinuesIdentically)
+{
+  expect_restart_continues("ambient 50 virial_correction yes");
 }
 
 TEST_F(FixDrying, RestartRefusesAnotherSchedule)
