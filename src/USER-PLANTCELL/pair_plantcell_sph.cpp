@@ -623,7 +623,8 @@ void PairPlantCellSPH::guard_failure(int i, const std::string &quantity) const
       fmt::format("Pair plantcell/sph: blow-up guard at step {}: atom {} (cell {}, type {}) has "
                   "{} {} outside {}; the run is unstable: reduce the timestep, check the "
                   "parameters against the printed time-step limits, or add damping "
-                  "(pair_style plantcell/sph ... guard no disables this check)",
+                  "(pair_style plantcell/sph ... guard no disables the bounds; a NaN or "
+                  "non-positive density and a NaN speed stop the run always)",
                   update->ntimestep, atom->tag[i], atom->molecule ? atom->molecule[i] : 0, t,
                   quantity, value, bounds));
 }
