@@ -222,7 +222,27 @@ FixPlantCellDrying::~FixPlantCellDrying()
 int FixPlantCellDrying::setmask()
 {
   // PRE_FORCE only for setup_pre_force: the factors of the setup forces (pre_force is empty)
-  return END_OF_STEP | (ambient > 0.0 ? POST_FORCE : 0) | (virial_correction ? PRE_FORCE : 0);
+  return END_OF_STEP | (ambient > 0.0 ? POST_FORCE | POST_NEIGHBOR : 0) |
+      (virial_correction ? PRE_FORCE : 0);
+}
+
+/* ----------------------------------------------------------------------
+   the ring links of the ambient load, after every re-neighbouring (atoms have moved between
+   ranks and their local indices changed)
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::setup_post_neighbor()
+{
+  post_neighbor();
+}
+
+void FixPlantCellDrying::post_neighbor()
+{
+  ring_links.clear();
+  for (int i = 0; i < atom->nlocal; i++) {
+    int prev, next;
+    if (ring_neighbours(i, prev, next)) ring_links.push_back({i, prev, next});
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -460,11 +480,10 @@ void FixPlantCellDrying::post_force(int)
   const double *const *x = atom->x;
   double **f = atom->f;
   const tagint *mol = atom->molecule;
-  for (int i = 0; i < atom->nlocal; i++) {
-    int prev, next;
-    if (!ring_neighbours(i, prev, next)) continue;
+  for (const RingLink &link : ring_links) {
+    const int i = link.atom;
     const double sense = ring_sense[mol[i]];
-    const double dx = x[next][0] - x[prev][0], dy = x[next][1] - x[prev][1];
+    const double dx = x[link.next][0] - x[link.prev][0], dy = x[link.next][1] - x[link.prev][1];
     // counter-clockwise ring: (dy, -dx) points outwards
     f[i][0] -= sense * load * dy;
     f[i][1] += sense * load * dx;

@@ -40,6 +40,8 @@ class FixPlantCellDrying : public Fix {
   void init() override;
   void init_list(int, class NeighList *) override;
   void setup(int) override;
+  void setup_post_neighbor() override;
+  void post_neighbor() override;
   void setup_pre_force(int) override;
   void pre_force(int) override {}
   void post_force(int) override;
@@ -92,6 +94,12 @@ class FixPlantCellDrying : public Fix {
   std::vector<double> ring_area;     // per molecule ID: area of the wall polygon
 
   bool ring_neighbours(int i, int &prev, int &next) const;
+  // every local wall atom with its ring neighbours (local or ghost indices), valid until the next
+  // re-neighbouring: the ambient load of every step without the ID look-ups
+  struct RingLink {
+    int atom, prev, next;
+  };
+  std::vector<RingLink> ring_links;
   void measure_rings();
   void update_gradient_factors(bool report);
   void apply_stage(double x);
