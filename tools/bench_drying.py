@@ -63,22 +63,30 @@ SCALING_VARS = {"ramp": "4", "stage_time": "2.0"}
 FULL_STAGE_TIME = 16.0    # us, the examples' stage (step cap)
 
 
+# the unit cell with a coarser effective wall: 126 wall particles (10.8 um apart, the fluid
+# 8.9 um) at 0.95 x its own wall-spring limit (0.01494 us), uncalibrated (the 252-wall laws)
+COARSE_WALL = ("126 wall", {"nwall": "126", "dt": "0.014"})
+
+
 class Run:
-    def __init__(self, kind, rings, mode, res, ranks=1, extra=None):
+    def __init__(self, kind, rings, mode, res, ranks=1, extra=None, variant=None):
         self.kind, self.rings, self.mode, self.res, self.ranks = kind, rings, mode, res, ranks
-        self.extra = extra or {}
+        self.extra = extra or {}    # shortened schedules (--scaling): no errors
+        self.variant = variant      # (name, -var overrides): a model variant, with errors
         self.cells = 1 + 3 * rings * (rings + 1)
         self.real_cells = self.cells * (7 if kind == "unit" else 1)
 
     @property
     def scene(self):
+        suffix = f" ({self.variant[0]})" if self.variant else ""
         if self.kind == "unit":
-            return "unit cell" if self.rings == 0 else f"{self.cells} unit cells"
-        return "seven cells" if self.rings == 1 else f"{self.cells} cells"
+            return ("unit cell" if self.rings == 0 else f"{self.cells} unit cells") + suffix
+        return ("seven cells" if self.rings == 1 else f"{self.cells} cells") + suffix
 
     @property
     def label(self):
-        short = "x".join(f"{k}{v}" for k, v in sorted(self.extra.items()))
+        short = "x".join(f"{k}{v}" for k, v in sorted({**self.extra,
+                                                       **(self.variant[1] if self.variant else {})}.items()))
         return (f"{self.kind}_r{self.rings}_{self.mode}_{self.res}_np{self.ranks}"
                 + (f"_{short}" if short else ""))
 
@@ -105,6 +113,7 @@ def matrix(name):
                 runs += [Run(kind, rings, m, res) for m in MODES if not (m == "aps" and res == "fine")]
         for kind, rings in (("real", 2), ("real", 5), ("unit", 1), ("unit", 2)):
             runs += [Run(kind, rings, m, "default") for m in ("verlet", "fn")]
+        runs += [Run("unit", 0, m, "default", variant=COARSE_WALL) for m in ("verlet", "fn")]
     elif name == "scaling":
         for kind, sizes in (("real", (1, 5, 15)), ("unit", (0, 2, 6))):
             for rings in sizes:
@@ -142,7 +151,7 @@ def execute(run, out_dir, lmp):
            "-var", "potentials", os.path.join(REPO, "potentials", "apple.plantcell"),
            "-var", "rings", str(run.rings), "-var", "resolution", str(RESOLUTIONS[run.res]),
            "-var", "neighbor_mode", run.mode]
-    for k, v in run.extra.items():
+    for k, v in {**run.extra, **(run.variant[1] if run.variant else {})}.items():
         cmd += ["-var", k, v]
     if run.ranks > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(run.ranks)] + cmd
@@ -184,13 +193,14 @@ def main():
     ap.add_argument("--out", default=os.path.join(REPO, "build", "bench_drying"))
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--lmp", default=os.path.join(REPO, "build", "lammps", "lmp"))
-    ap.add_argument("--only", default="", help="run only the labels containing this")
+    ap.add_argument("--only", default="",
+                    help="run only the labels containing one of these (comma-separated)")
     ap.add_argument("--check", action="store_true", help="assert the physics (see above)")
     ap.add_argument("--plots-only", action="store_true",
                     help="no runs: tables and plots from DIR/bench_drying.csv's runs folders")
     args = ap.parse_args()
     name = "quick" if args.quick else "scaling" if args.scaling else "full"
-    runs = [r for r in matrix(name) if args.only in r.label]
+    runs = [r for r in matrix(name) if any(o in r.label for o in args.only.split(","))]
     os.makedirs(args.out, exist_ok=True)
     results = {}
     if args.plots_only:
@@ -227,7 +237,7 @@ def check(runs, results, table):
     groups = {}
     for r in runs:
         if not r.extra and r.ranks == 1:
-            groups.setdefault((r.kind, r.rings, r.res), []).append(r)
+            groups.setdefault((r.kind, r.rings, r.res, r.scene), []).append(r)
     for members in groups.values():
         base = results[members[0].label]["stages"]
         for other in members[1:]:
@@ -343,10 +353,11 @@ def markdown(name, table, ref_run, jobs):
                          f"{' '.join(a)} against the reference: {errs}")
 
     for res in RESOLUTIONS:
-        ratio(("unit cell", "fn", res), ("seven cells", "aps", res),
-              f"unit cell + FN against seven cells + APS ({res})")
-        ratio(("unit cell", "fn", res), ("seven cells", "verlet", res),
-              f"unit cell + FN against seven cells + Verlet ({res})")
+        for unit in ("unit cell", f"unit cell ({COARSE_WALL[0]})"):
+            ratio((unit, "fn", res), ("seven cells", "aps", res),
+                  f"{unit} + FN against seven cells + APS ({res})")
+            ratio((unit, "fn", res), ("seven cells", "verlet", res),
+                  f"{unit} + FN against seven cells + Verlet ({res})")
     scenes = list(dict.fromkeys((r["scene"], r["resolution"]) for r in table))
     for scene, res in scenes:
         for fast, slow in (("fn", "aps"), ("verlet", "aps"), ("fn", "verlet"), ("fn", "cll")):
@@ -417,7 +428,7 @@ def plots(name, runs, results, table, reference, ref_label, out):
     # cell, Verlet for seven cells) beside the seed's Table 2
     picks = {}
     for r in runs:
-        if r.res == "default" and r.rings == (1 if r.kind == "real" else 0):
+        if r.res == "default" and r.rings == (1 if r.kind == "real" else 0) and not r.variant:
             if (r.kind == "real" and r.mode == "verlet") or (r.kind == "unit" and r.mode == "fn"):
                 picks[r.kind] = results[r.label]["stages"]
     if not picks:
