@@ -222,13 +222,14 @@ FixPlantCellDrying::~FixPlantCellDrying()
 int FixPlantCellDrying::setmask()
 {
   // PRE_FORCE only for setup_pre_force: the factors of the setup forces (pre_force is empty)
-  return END_OF_STEP | (ambient > 0.0 ? POST_FORCE | POST_NEIGHBOR : 0) |
+  const bool rings = ambient > 0.0 || virial_correction;
+  return END_OF_STEP | (ambient > 0.0 ? POST_FORCE : 0) | (rings ? POST_NEIGHBOR : 0) |
       (virial_correction ? PRE_FORCE : 0);
 }
 
 /* ----------------------------------------------------------------------
-   the ring links of the ambient load, after every re-neighbouring (atoms have moved between
-   ranks and their local indices changed)
+   the ring links of the ambient load and the ring areas, after every re-neighbouring (atoms
+   have moved between ranks and their local indices changed)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellDrying::setup_post_neighbor()
@@ -423,12 +424,11 @@ void FixPlantCellDrying::measure_rings()
   std::vector<double> local(maxmol + 1, 0.0);
   ring_sense.assign(maxmol + 1, 0.0);
   const double *const *x = atom->x;
-  for (int i = 0; i < atom->nlocal; i++) {
-    int prev, next;
-    if (!ring_neighbours(i, prev, next)) continue;
+  for (const RingLink &link : ring_links) {
+    const int i = link.atom;
     double xu[3];
     domain->unmap(x[i], atom->image[i], xu);
-    const double dx = x[next][0] - x[i][0], dy = x[next][1] - x[i][1];
+    const double dx = x[link.next][0] - x[i][0], dy = x[link.next][1] - x[i][1];
     local[mol[i]] += xu[0] * dy - xu[1] * dx;
   }
   MPI_Allreduce(local.data(), ring_sense.data(), maxmol + 1, MPI_DOUBLE, MPI_SUM, world);

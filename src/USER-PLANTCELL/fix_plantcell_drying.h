@@ -95,7 +95,7 @@ class FixPlantCellDrying : public Fix {
 
   bool ring_neighbours(int i, int &prev, int &next) const;
   // every local wall atom with its ring neighbours (local or ghost indices), valid until the next
-  // re-neighbouring: the ambient load of every step without the ID look-ups
+  // re-neighbouring: the ambient load of every step and the ring areas without ID look-ups
   struct RingLink {
     int atom, prev, next;
   };

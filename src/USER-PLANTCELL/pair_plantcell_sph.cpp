@@ -914,9 +914,8 @@ void PairPlantCellSPH::virial_volumes(std::vector<double> &per_molecule)
   const tagint *mol = atom->molecule;
   const int nlocal = atom->nlocal;
   const int ntp1 = atom->ntypes + 1;
-  const double inv_t = domain->dimension == 2 ? 1.0 / thickness : 1.0;
   auto volume = [&](int k) {
-    return (rmass ? rmass[k] : mass[type[k]]) * inv_t / rho[k];
+    return (rmass ? rmass[k] : mass[type[k]]) * inv_thickness / rho[k];
   };
   with_kernel(kernel, h, domain->dimension, [&](const auto &w) {
     for (int ii = 0; ii < l->inum; ii++) {
