@@ -132,29 +132,24 @@ void FixPlantCellIntegrate::initial_integrate(int)
   double *rho = atom->rho, *drho = atom->drho;
   const double *rmass = atom->rmass, *mass = atom->mass;
   const int *type = atom->type, *mask = atom->mask;
-  if (scheme == PREDICTOR) {
-    // the density the forces see predicted to the full step; vest = v(t) + dt a(t), as fix sph
-    for (int i = 0; i < atom->nlocal; i++) {
-      if (!(mask[i] & groupbit)) continue;
-      const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
-      drho_start[i] = drho[i];
-      rho[i] += dtv * drho[i];
-      for (int d = 0; d < 3; d++) {
-        vest[i][d] = v[i][d] + 2.0 * dtfm * f[i][d];
-        v[i][d] += dtfm * f[i][d];
-        x[i][d] += dtv * v[i][d];
-      }
-    }
-    return;
-  }
+  const bool predictor = scheme == PREDICTOR;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
+    if (predictor) {
+      // the density the forces see predicted to the full step
+      drho_start[i] = drho[i];
+      rho[i] += dtv * drho[i];
+    }
     for (int d = 0; d < 3; d++) {
-      half_kick[i][d] = dtfm * f[i][d];
-      v[i][d] += half_kick[i][d];
+      const double kick = dtfm * f[i][d];
+      if (predictor)
+        vest[i][d] = v[i][d] + 2.0 * kick;    // v(t) + dt a(t), as fix sph
+      else
+        half_kick[i][d] = kick;
+      v[i][d] += kick;
       x[i][d] += dtv * v[i][d];
-      vest[i][d] = v[i][d];    // the drift velocity, sent to the ghosts with x
+      if (!predictor) vest[i][d] = v[i][d];    // the drift velocity, sent to the ghosts with x
     }
   }
 }
