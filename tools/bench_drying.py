@@ -161,10 +161,16 @@ def execute(run, out_dir, lmp):
     if proc.returncode != 0 or "ERROR" in text:
         tail = "\n".join((text or proc.stdout + proc.stderr).splitlines()[-15:])
         raise RuntimeError(f"{run.label} failed ({' '.join(cmd)}):\n{tail}")
-    result = parse_log(text)
+    return collect(run, out_dir)
+
+
+def collect(run, out_dir):
+    """the log's timings and the stage rows of a finished run"""
+    folder = os.path.join(out_dir, "runs", run.label)
+    with open(os.path.join(folder, "log.lammps")) as f:
+        result = parse_log(f.read())
     with open(os.path.join(folder, run.csv_name)) as f:
-        rows = [r for r in csv.DictReader(line for line in f if not line.startswith("#"))]
-    result["stages"] = rows
+        result["stages"] = list(csv.DictReader(line for line in f if not line.startswith("#")))
     return result
 
 
@@ -204,12 +210,7 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     results = {}
     if args.plots_only:
-        for r in runs:
-            folder = os.path.join(args.out, "runs", r.label)
-            res = parse_log(open(os.path.join(folder, "log.lammps")).read())
-            with open(os.path.join(folder, r.csv_name)) as f:
-                res["stages"] = list(csv.DictReader(l for l in f if not l.startswith("#")))
-            results[r.label] = res
+        results = {r.label: collect(r, args.out) for r in runs}
     else:
         # the multi-rank runs alone at the end, the others `jobs` at a time
         serial = [r for r in runs if r.ranks == 1]
