@@ -62,12 +62,12 @@ std::string joined(const std::vector<double> &values)
   for (double v : values) s += (s.empty() ? "" : " ") + fmt::format("{}", v);
   return s;
 }
-constexpr int RESTART_FORMAT = 1;    // version of the restart record
+constexpr int RESTART_FORMAT = 2;    // version of the restart record (1: rows without neighbour_load)
 enum CommStage { COMM_MASS, COMM_RHO };
 const char *const COLUMN_NAMES[FixPlantCellDrying::NCOLUMNS] = {
     "stage",       "x",         "A/A0",    "D/D0",        "P/P0",    "R/R0",         "elongation",
     "compactness", "turgor",    "density", "consistency", "leaks",   "dmin/spacing", "neigh_max",
-    "mass/m0",     "thickness", "steps",   "converged",   "walltime"};
+    "mass/m0",     "thickness", "steps",   "converged",   "walltime", "neighbour_load"};
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -585,6 +585,9 @@ void FixPlantCellDrying::finish_stage(bool converged)
   row[STEPS] = (double) steps;
   row[CONVERGED] = converged ? 1.0 : 0.0;
   row[WALL_TIME] = MPI_Wtime() - stage_wall_start;
+  // the share of the wall tension that the neighbouring cells' adhesion carries: the static
+  // balance of a cell in a cluster is consistency = neighbour_load, of a lone cell 0
+  row[NEIGHBOUR_LOAD] = force_theory != 0.0 ? neighbour_tension() / force_theory + 0.0 : 0.0;    // no -0
   rows.insert(rows.end(), row, row + NCOLUMNS);
   write_row(row);
 
@@ -792,6 +795,30 @@ std::vector<double> FixPlantCellDrying::metrics()
 {
   if (cell->invoked_vector != update->ntimestep) cell->compute_vector();
   return std::vector<double>(cell->vector, cell->vector + cell->size_vector);
+}
+
+// the wall tension (force) that the other cells' forces add, averaged over the cells like the
+// compute's columns: the virial of those forces about the cell's centroid over its perimeter
+double FixPlantCellDrying::neighbour_tension()
+{
+  using C = ComputePlantCellCell;
+  if (!fluid || !atom->molecule_flag) return 0.0;
+  metrics();    // the compute's per-cell table of this step
+  const int ncells = cell->size_array_rows;
+  std::vector<double> centroid_xy(2 * (ncells + 1), 0.0), virials(ncells + 1, 0.0);
+  for (int c = 0; c < ncells; c++) {
+    centroid_xy[2 * (c + 1)] = cell->array[c][C::CENTROID_X];
+    centroid_xy[2 * (c + 1) + 1] = cell->array[c][C::CENTROID_Y];
+  }
+  fluid->neighbour_virials(centroid_xy, virials);
+  double sum = 0.0;
+  int nvalid = 0;
+  for (int c = 0; c < ncells; c++)
+    if (cell->array[c][C::NWALL] >= 3.0 && cell->array[c][C::PERIMETER] > 0.0) {
+      sum += virials[c + 1] / cell->array[c][C::PERIMETER];
+      nvalid++;
+    }
+  return nvalid ? sum / nvalid : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -31,7 +31,7 @@ class FixPlantCellDrying : public Fix {
   enum Column {
     STAGE, MOISTURE, AREA_RATIO, DIAMETER_RATIO, PERIMETER_RATIO, ROUNDNESS_RATIO, ELONGATION,
     COMPACTNESS, TURGOR, DENSITY, CONSISTENCY, LEAKS, MIN_DISTANCE, NEIGH_MAX, MASS_RATIO,
-    THICKNESS, STEPS, CONVERGED, WALL_TIME, NCOLUMNS
+    THICKNESS, STEPS, CONVERGED, WALL_TIME, NEIGHBOUR_LOAD, NCOLUMNS
   };
 
   FixPlantCellDrying(class LAMMPS *, int, char **);
@@ -115,6 +115,7 @@ class FixPlantCellDrying : public Fix {
   void write_header();
   void write_row(const double *row);
   std::vector<double> metrics();
+  double neighbour_tension();
 };
 
 }    // namespace LAMMPS_NS

@@ -46,7 +46,8 @@ using namespace LAMMPS_NS;
 using namespace PlantCell;
 
 namespace {
-constexpr int PARAMETER_FORMAT = 2;    // version of the restart record (1: without the guard)
+// version of the restart record (1: without the guard, 2: without wall_pressure)
+constexpr int PARAMETER_FORMAT = 3;
 // default guard: density within [0.25, 2] rho0 (2 rho0: a pressure of K, far beyond any turgor;
 // the low bound leaves room for fix plantcell/drying, which lowers the density with the mass
 // before the cell shrinks: 0.48 rho0 seen at x = 0.2), speed below the sound speed at rho0
@@ -58,7 +59,7 @@ constexpr double GUARD_LO = 0.25, GUARD_HI = 2.0, GUARD_SPEED_AUTO = 0.0;
 
 PairPlantCellSPH::PairPlantCellSPH(LAMMPS *lmp) :
     Pair(lmp), h(0.0), kernel(KernelKind::CUBIC), thickness(100.0), eos_kind(EOSKind::LINEAR),
-    gamma(7.0), p_background(0.0), dt_check(1), guard(1), guard_lo(GUARD_LO), guard_hi(GUARD_HI),
+    gamma(7.0), p_background(0.0), dt_check(1), wall_mirror(1), guard(1), guard_lo(GUARD_LO), guard_hi(GUARD_HI),
     guard_speed(GUARD_SPEED_AUTO), any_artvisc(false), any_law(false), inv_thickness(1.0),
     info_printed(false), printed_dt(-1.0), guard_speed_sq(0.0), nmax(0), atom_pressure(nullptr),
     p_over_rho2(nullptr), inv_rho(nullptr), external_list(nullptr), ntypes_p1(0)
@@ -99,6 +100,7 @@ void PairPlantCellSPH::allocate()
 /* ----------------------------------------------------------------------
    pair_style plantcell/sph h H | cutoff RC  [kernel K] [thickness T] [eos linear|tait]
                             [gamma G] [background PB] [dt_check yes|no]
+                            [wall_pressure own|mirror]
                             [guard yes|no] [guard_density LO HI] [guard_speed V|auto]
 ------------------------------------------------------------------------- */
 
@@ -111,6 +113,7 @@ void PairPlantCellSPH::settings(int narg, char **arg)
   gamma = 7.0;
   p_background = 0.0;
   dt_check = 1;
+  wall_mirror = 1;
   guard = 1;
   guard_lo = GUARD_LO;
   guard_hi = GUARD_HI;
@@ -160,6 +163,15 @@ void PairPlantCellSPH::settings(int narg, char **arg)
         dt_check = 0;
       else
         error->all(FLERR, "Pair style plantcell/sph: dt_check '{}' must be yes or no", flag);
+    } else if (key == "wall_pressure") {
+      const std::string mode = value("wall_pressure");
+      if (mode == "own")
+        wall_mirror = 0;
+      else if (mode == "mirror")
+        wall_mirror = 1;
+      else
+        error->all(FLERR, "Pair style plantcell/sph: wall_pressure '{}' must be own or mirror",
+                   mode);
     } else if (key == "guard") {
       const std::string flag = value("guard");
       if (flag == "yes")
@@ -431,15 +443,18 @@ void PairPlantCellSPH::init_style()
   law_other.assign((n + 1) * (n + 1), ContactLaw());
   visc2.assign((n + 1) * (n + 1), 0.0);
   alpha_c.assign((n + 1) * (n + 1), 0.0);
+  side_weights.assign(2 * (n + 1) * (n + 1), 1.0);
   any_artvisc = any_law = false;
 
   if (!info_printed && comm->me == 0) {
     utils::logmesg(lmp,
                    "Pair plantcell/sph: {} kernel, smoothing length h = {}, kernel support "
-                   "(cutoff) 2h = {}; {} EOS, background pressure {}; slab thickness T = {}{}\n",
+                   "(cutoff) 2h = {}; {} EOS, background pressure {}; slab thickness T = {}{}; "
+                   "wall pressure {}\n",
                    kernel_name(kernel), h, KERNEL_SUPPORT * h,
                    eos_kind == EOSKind::TAIT ? "Tait" : "linear", p_background, thickness,
-                   domain->dimension == 2 ? "" : " (unused in 3-D)");
+                   domain->dimension == 2 ? "" : " (unused in 3-D)",
+                   wall_mirror ? "mirrored from the fluid" : "own");
     if (guard)
       utils::logmesg(lmp,
                      "Pair plantcell/sph guard: density in [{}, {}] rho0, speed <= {:.4g}, "
@@ -516,6 +531,15 @@ double PairPlantCellSPH::init_one(int i, int j)
     visc2[k] = 2.0 * c.viscosity;
     alpha_c[k] = c.alpha * c_mean;
   }
+  // mirrored wall: the fluid particle's P/rho^2 acts for both (twice), the wall's not, and the
+  // wall particle counts twice in the fluid's continuity sum (once in neither); a pair's pressure
+  // and continuity terms carry the same weights, so the fluid's elastic energy stays the
+  // potential of the pressure forces
+  const bool mirror = wall_mirror && fluid_wall;
+  side_weights[2 * ij] = mirror ? (ri == FLUID ? 2.0 : 0.0) : 1.0;
+  side_weights[2 * ij + 1] = mirror ? (rj == FLUID ? 2.0 : 0.0) : 1.0;
+  side_weights[2 * ji] = side_weights[2 * ij + 1];
+  side_weights[2 * ji + 1] = side_weights[2 * ij];
 
   double cut = (same & SPH) ? KERNEL_SUPPORT * h : 0.0;
   if (lsame.active()) cut = MAX(cut, lsame.cutoff);
@@ -696,6 +720,7 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
   const unsigned char *const terms_same_p = terms_same.data(), *const terms_other_p = terms_other.data();
   const PlantCell::ContactLaw *const law_same_p = law_same.data(), *const law_other_p = law_other.data();
   const double *const visc2_p = visc2.data(), *const alpha_c_p = alpha_c.data();
+  const double *const side_weights_p = side_weights.data();
   const double *const p_over_rho2_p = p_over_rho2, *const inv_rho_p = inv_rho;
   const bool energy = EVFLAG && eflag_either;
 
@@ -745,7 +770,8 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
         dvz = vzi - v[j][2];
         const double dvdotr = dvx * dx + dvy * dy + dvz * dz;
         const double mm = inv_t * mi * mj * gradw;
-        double pterm = pri + p_over_rho2_p[j];
+        const double *pw = side_weights_p + 2 * (itype * ntp1 + jtype);
+        double pterm = pw[0] * pri + pw[1] * p_over_rho2_p[j];
         if (ARTVISC && dvdotr < 0.0) {
           const double mu_ij = h_art * dvdotr / (rsq + eta_sq);
           pterm -= alpha_c_p[itype * ntp1 + jtype] * mu_ij * 2.0 / (rhoi + rho[j]);
@@ -753,8 +779,8 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
         fpair = -mm * pterm;
         fvisc = mm * visc2_p[itype * ntp1 + jtype] * inv_rhoi * inv_rho_p[j];
         const double ddrho = inv_t * dvdotr * gradw;
-        drhoi += mj * ddrho;
-        if (newton_pair || j < nlocal) drho[j] += mi * ddrho;
+        drhoi += pw[0] * mj * ddrho;
+        if (newton_pair || j < nlocal) drho[j] += pw[1] * mi * ddrho;
         acts = true;
       }
       if (LAWS && (terms & LAW) && !special) {
@@ -815,6 +841,7 @@ void PairPlantCellSPH::continuity_sum(const BoundKernel<K> &w, const NeighList *
   const int newton_pair = force->newton_pair;
   const int ntp1 = atom->ntypes + 1;
   const unsigned char *const terms_same_p = terms_same.data();
+  const double *const side_weights_p = side_weights.data();
   const double cutoff_sq = w.cutoff_sq;
   const int inum = l->inum;
   const int *ilist = l->ilist, *numneigh = l->numneigh;
@@ -843,8 +870,9 @@ void PairPlantCellSPH::continuity_sum(const BoundKernel<K> &w, const NeighList *
       const double rsq = dx * dx + dy * dy + dz * dz;
       if (rsq >= cutoff_sq) continue;
       const double ddrho = inv_t * (dvx * dx + dvy * dy + dvz * dz) * w.dwdr_over_r(std::sqrt(rsq));
-      ratei += (rmass ? rmass[j] : mass[jtype]) * ddrho;
-      if (newton_pair || j < nlocal) rate[j] += mi * ddrho;
+      const double *pw = side_weights_p + 2 * (itype * ntp1 + jtype);
+      ratei += pw[0] * (rmass ? rmass[j] : mass[jtype]) * ddrho;
+      if (newton_pair || j < nlocal) rate[j] += pw[1] * mi * ddrho;
     }
     rate[i] += ratei;
   }
@@ -914,9 +942,8 @@ void PairPlantCellSPH::virial_volumes(std::vector<double> &per_molecule)
   const tagint *mol = atom->molecule;
   const int nlocal = atom->nlocal;
   const int ntp1 = atom->ntypes + 1;
-  auto volume = [&](int k) {
-    return (rmass ? rmass[k] : mass[type[k]]) * inv_thickness / rho[k];
-  };
+  auto mass_of = [&](int k) { return rmass ? rmass[k] : mass[type[k]]; };
+  auto volume = [&](int k) { return mass_of(k) * inv_thickness / rho[k]; };
   with_kernel(kernel, h, domain->dimension, [&](const auto &w) {
     for (int ii = 0; ii < l->inum; ii++) {
       const int i = l->ilist[ii];
@@ -932,12 +959,59 @@ void PairPlantCellSPH::virial_volumes(std::vector<double> &per_molecule)
         const double rsq = dx * dx + dy * dy + dz * dz;
         if (rsq >= w.cutoff_sq) continue;
         const double r = std::sqrt(rsq);
-        const double v = pair_virial_volume(vi, volume(j), r, w.dwdr(r));
+        // a mirrored fluid-wall pair: the wall particle's volume at its fluid partner's density
+        const double *pw = &side_weights[2 * (type[i] * ntp1 + type[j])];
+        const double v = pw[0] == pw[1]
+            ? pair_virial_volume(vi, volume(j), r, w.dwdr(r))
+            : pair_virial_volume(mass_of(i) * inv_thickness, mass_of(j) * inv_thickness, r,
+                                 w.dwdr(r)) / (pw[0] > 0.0 ? rho[i] * rho[i] : rho[j] * rho[j]);
         sum += (force->newton_pair || j < nlocal) ? v : 0.5 * v;
       }
       local[moli] += sum;
     }
   });
+  MPI_Allreduce(local.data(), per_molecule.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
+}
+
+/* ----------------------------------------------------------------------
+   virial of the inter-cell (adhesion) forces on every cell about its centroid, from the pair
+   list; with newton off a pair with a ghost is on both ranks and each adds its own atom's side
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::neighbour_virials(const std::vector<double> &centroid_xy,
+                                         std::vector<double> &per_molecule)
+{
+  std::vector<double> local(per_molecule.size(), 0.0);
+  const tagint *mol = atom->molecule;
+  if (mol && any_law) {
+    const NeighList *l = external_list ? external_list : list;
+    const double *const *x = atom->x;
+    const int *type = atom->type;
+    const int nlocal = atom->nlocal;
+    const int ntp1 = atom->ntypes + 1;
+    // (x_k - c_m) . F for the force F on atom k of cell m
+    auto add = [&](int k, tagint m, double fx, double fy, double fz) {
+      if (m < 0 || 2 * m + 1 >= (tagint) centroid_xy.size() || m >= (tagint) local.size()) return;
+      double dx = x[k][0] - centroid_xy[2 * m], dy = x[k][1] - centroid_xy[2 * m + 1], dz = 0.0;
+      PlantCellCompat::minimum_image(domain, dx, dy, dz);
+      local[m] += dx * fx + dy * fy + dz * fz;
+    };
+    for (int ii = 0; ii < l->inum; ii++) {
+      const int i = l->ilist[ii];
+      for (int jj = 0; jj < l->numneigh[i]; jj++) {
+        const int j = l->firstneigh[i][jj] & NEIGHMASK;
+        if (mol[j] == mol[i]) continue;
+        const int k = type[i] * ntp1 + type[j];
+        if (!(terms_other[k] & LAW)) continue;
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+        if (r >= law_other[k].cutoff) continue;
+        const double fpair = law_other[k].fpair(r);
+        add(i, mol[i], fpair * dx, fpair * dy, fpair * dz);
+        if (force->newton_pair || j < nlocal) add(j, mol[j], -fpair * dx, -fpair * dy, -fpair * dz);
+      }
+    }
+  }
   MPI_Allreduce(local.data(), per_molecule.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
 }
 
@@ -1061,7 +1135,8 @@ std::vector<double> PairPlantCellSPH::pack_parameters() const
                              (double) guard,
                              guard_lo,
                              guard_hi,
-                             guard_speed};
+                             guard_speed,
+                             (double) wall_mirror};
   const int n = atom->ntypes;
   for (int i = 1; i <= n; i++) {
     buf.push_back(types[i].role);
@@ -1084,8 +1159,8 @@ void PairPlantCellSPH::unpack_parameters(const std::vector<double> &buf)
 {
   size_t k = 0;
   const int format = (int) buf[k++];
-  if (format != PARAMETER_FORMAT && format != 1)
-    error->all(FLERR, "Pair plantcell/sph: restart record format {} is not 1 or {}", buf[0],
+  if (format < 1 || format > PARAMETER_FORMAT)
+    error->all(FLERR, "Pair plantcell/sph: restart record format {} is not 1 to {}", buf[0],
                PARAMETER_FORMAT);
   h = buf[k++];
   kernel = (KernelKind) (int) buf[k++];
@@ -1104,6 +1179,7 @@ void PairPlantCellSPH::unpack_parameters(const std::vector<double> &buf)
     guard_hi = buf[k++];
     guard_speed = buf[k++];
   }
+  wall_mirror = format >= 3 ? (int) buf[k++] : 0;
   if (!allocated) allocate();
   const int n = atom->ntypes;
   for (int i = 1; i <= n; i++) {

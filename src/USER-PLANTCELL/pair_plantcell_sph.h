@@ -47,6 +47,8 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   void density_rate(double *rate, double lag) override;
   void virial_volumes(std::vector<double> &per_molecule) override;
   void set_gradient_factors(const std::vector<double> &per_molecule) override;
+  void neighbour_virials(const std::vector<double> &centroid_xy,
+                         std::vector<double> &per_molecule) override;
 
   enum Role { NO_ROLE = 0, FLUID = 1, WALL = 2 };
   // terms of a type pair, separately for the same cell and for different cells
@@ -70,6 +72,9 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   PlantCell::EOSKind eos_kind;
   double gamma, p_background;
   int dt_check;
+  // fluid-wall SPH pairs: 0 both particles' own pressures; 1 the wall particle takes the
+  // pressure and density of its fluid partner (mirror)
+  int wall_mirror;
   // blow-up guard: every step each local atom's density must lie in [lo, hi] rho0 of its type,
   // its speed below guard_speed (<= 0: the largest sound speed at rho0) and its force be finite
   int guard;
@@ -85,6 +90,10 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   std::vector<PlantCell::ContactLaw> law_same, law_other;
   std::vector<double> visc2;                      // 2 mu
   std::vector<double> alpha_c;                    // alpha * mean sound speed of the type pair
+  // weights of i's and j's side of an SPH pair: w_i P_i/rho_i^2 + w_j P_j/rho_j^2 in the
+  // pressure term, w_i m_j (resp. w_j m_i) in i's (j's) continuity sum; 1 1, a mirrored
+  // fluid-wall pair 2 0 (fluid i) or 0 2; two per pair_index(i, j)
+  std::vector<double> side_weights;
   bool any_artvisc, any_law;
   double inv_thickness;
   std::vector<double> gradient_factors;    // per molecule ID, set by fix plantcell/drying

@@ -38,6 +38,12 @@ class FluidModel {
   // the virial volume sum_i V_i G_i of every cell's SPH pairs (plantcell_gradient.h), indexed
   // by molecule ID (0 without IDs; the caller sizes the vector), over all ranks (collective)
   virtual void virial_volumes(std::vector<double> &per_molecule) = 0;
+  // the virial sum_i (x_i - c_m) . F_i of the forces that atoms of OTHER cells exert on the atoms
+  // i of the cell with molecule ID m (adhesion; energy units), c_m its centroid (centroid_xy[2m],
+  // [2m + 1], unwrapped); indexed by molecule ID, sized by the caller, over all ranks (collective).
+  // A static cell's virial theorem: mean wall tension x perimeter = 2 T (gauge turgor) A + this
+  virtual void neighbour_virials(const std::vector<double> &centroid_xy,
+                                 std::vector<double> &per_molecule) = 0;
   // multiply every kernel gradient of the SPH sums of the cell with molecule ID m by factor[m]
   // (IDs beyond the vector, or an empty vector: 1)
   virtual void set_gradient_factors(const std::vector<double> &per_molecule) = 0;

@@ -16,9 +16,9 @@ inline std::string drying_setup()
          "compute cell all plantcell/cell fluid_type 1 wall_type 2\n";
 }
 
-inline std::string drying_deck(const std::string &fix_line)
+inline std::string drying_deck(const std::string &fix_line, const std::string &pair_extra = "")
 {
-  return singlecell_deck(drying_setup()) + "group fluid type 1\n" + fix_line + "\n";
+  return singlecell_deck(drying_setup(), pair_extra) + "group fluid type 1\n" + fix_line + "\n";
 }
 
 // a schedule whose stages all end at the step cap (tolerances that cannot be met), so that runs

@@ -8,9 +8,9 @@
 namespace PlantCellTest {
 
 // any scene of plantcell/create with real cells ("single", "cluster", "tissue 4 2 ...") in a box of
-// half-width `half_box` (um)
+// half-width `half_box` (um); `pair_extra` adds pair_style plantcell/sph settings
 inline std::string scene_deck(const std::string &scene, double half_box,
-                              const std::string &neighbor_setup)
+                              const std::string &neighbor_setup, const std::string &pair_extra = "")
 {
   const std::string box = std::to_string(half_box);
   return std::string(R"(units micro
@@ -20,7 +20,7 @@ boundary p p p
 region box block -)") + box + " " + box + " -" + box + " " + box + R"( -0.5 0.5 units box
 create_box 2 box bond/types 1 angle/types 1
 plantcell/create )" + scene + R"( fluid_type 1 wall_type 2 density 1.00984 thickness 100.0
-pair_style plantcell/sph h 6.563 thickness 100.0
+pair_style plantcell/sph h 6.563 thickness 100.0 )" + pair_extra + R"(
 pair_coeff * * file )" +
       PLANTCELL_SOURCE_DIR + R"(/potentials/apple.plantcell protoplasm wall
 bond_style plantcell/wall
@@ -34,9 +34,10 @@ fix plane all enforce2d
 )" + neighbor_setup + "\n";
 }
 
-inline std::string singlecell_deck(const std::string &neighbor_setup)
+inline std::string singlecell_deck(const std::string &neighbor_setup,
+                                   const std::string &pair_extra = "")
 {
-  return scene_deck("single", 120.0, neighbor_setup);
+  return scene_deck("single", 120.0, neighbor_setup, pair_extra);
 }
 
 }    // namespace PlantCellTest

@@ -11,7 +11,7 @@
 using namespace PlantCellTest;
 
 namespace {
-constexpr int NCOL = 19, NSTAGES = 4, WALLTIME = 18;    // FixPlantCellDrying columns
+constexpr int NCOL = 20, NSTAGES = 4, WALLTIME = 18, NEIGHBOUR_LOAD = 19;    // FixPlantCellDrying columns
 
 std::vector<double> stage_rows(LAMMPS_NS::LAMMPS *lmp)
 {
@@ -26,26 +26,32 @@ std::vector<double> stage_rows(LAMMPS_NS::LAMMPS *lmp)
 
 class FixDryingMPI : public LammpsTest {
  protected:
-  void expect_rows_equal_serial(const std::string &extra, double tolerance)
+  // deck: the scene with its fluid group and the fix (default: the single cell)
+  void expect_rows_equal_serial(const std::string &extra, double tolerance,
+                                const std::string &deck = "")
   {
-    command(drying_deck(capped_fix(extra)) + "run 100000");
+    const std::string input = (deck.empty() ? drying_deck(capped_fix(extra)) : deck) + "run 100000";
+    command(input);
     const std::vector<double> distributed = stage_rows(lmp.get());
 
     std::vector<double> serial(NSTAGES * NCOL);
     if (rank() == 0) {
       std::unique_ptr<LAMMPS_NS::LAMMPS> one(make_lammps(MPI_COMM_SELF));
-      run_commands(one.get(), drying_deck(capped_fix(extra)) + "run 100000");
+      run_commands(one.get(), input);
       serial = stage_rows(one.get());
     }
     MPI_Bcast(serial.data(), (int) serial.size(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
     for (int s = 0; s < NSTAGES; s++)
-      for (int c = 0; c < WALLTIME; c++) {
+      for (int c = 0; c < NCOL; c++) {
+        if (c == WALLTIME) continue;
         const double ref = serial[s * NCOL + c];
         EXPECT_NEAR(distributed[s * NCOL + c], ref, tolerance * std::max(1.0, std::fabs(ref)))
             << "stage " << s + 1 << " column " << c + 1;
       }
     // the schedule shrank the cell: the comparison is not one of constants
     EXPECT_LT(serial[3 * NCOL + 2], 0.95);
+    // a cluster's turgid stage: the neighbours' adhesion carries part of the wall tension
+    if (!deck.empty()) EXPECT_GT(std::fabs(serial[NEIGHBOUR_LOAD]), 1e-4);
   }
 };
 
@@ -62,4 +68,13 @@ TEST_F(FixDryingMPI, StageRowsEqualSerial)
 TEST_F(FixDryingMPI, StageRowsWithTheVirialCorrectionEqualSerial)
 {
   expect_rows_equal_serial("ambient 50 virial_correction yes", 1e-6);
+}
+
+// seven cells: the neighbour load (the adhesion's virial about each cell's centroid) is a sum over
+// the pair list of every rank, each rank adding its own atoms' side of a pair with a ghost
+TEST_F(FixDryingMPI, SevenCellRowsWithTheNeighbourLoadEqualSerial)
+{
+  expect_rows_equal_serial("", 1e-6,
+                           scene_deck("cluster", 300.0, drying_setup()) + "group fluid type 1\n" +
+                               capped_fix("max_steps 200") + "\n");
 }

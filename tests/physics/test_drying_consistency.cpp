@@ -16,32 +16,31 @@ namespace {
 enum { TURGOR = 9, CONSIST = 11, STEPS = 17 };
 
 // the drying deck with the drying examples' fluid: Wendland kernel, background pressure PB
-std::string wendland_deck(double background, const std::string &fix_line)
+std::string wendland_deck(double background, const std::string &fix_line,
+                          const std::string &wall_pressure)
 {
-  std::string deck = drying_deck(fix_line);
-  const std::string pair = "pair_style plantcell/sph h 6.563 thickness 100.0";
-  const size_t at = deck.find(pair);
-  if (at == std::string::npos) return "";
-  deck.replace(at, pair.size(), pair + " kernel wendland background " + std::to_string(background));
-  return deck;
+  return drying_deck(fix_line, "kernel wendland background " + std::to_string(background) +
+                         " wall_pressure " + wall_pressure);
 }
 
-std::string turgid_stage(double background, bool correction)
+std::string turgid_stage(double background, bool correction, const std::string &wall_pressure)
 {
   return wendland_deck(background,
                        "fix dry fluid plantcell/drying cell cell schedule 1.0 kernel wendland "
                        "every 200 ke_tol 1e-3 area_tol 1e-5 max_steps 6000 ambient " +
                            std::to_string(background) + " virial_correction " +
-                           (correction ? "yes" : "no")) +
+                           (correction ? "yes" : "no"),
+                       wall_pressure) +
       "run 100000\n";
 }
 }    // namespace
 
 class DryingConsistency : public LammpsTest {
  protected:
-  double consistency(double background, bool correction)
+  double consistency(double background, bool correction,
+                     const std::string &wall_pressure = "mirror")
   {
-    command(turgid_stage(background, correction));
+    command(turgid_stage(background, correction, wall_pressure));
     EXPECT_GT(evaluate("f_dry[1][" + std::to_string(TURGOR) + "]"), 150.0);    // kPa, turgid
     return evaluate("f_dry[1][" + std::to_string(CONSIST) + "]");
   }
@@ -63,3 +62,4 @@ TEST_F(DryingConsistency, WithTheCorrectionWithoutBackground)
 {
   EXPECT_LT(std::fabs(consistency(0.0, true)), 0.01);    // 0.4 % measured
 }
+

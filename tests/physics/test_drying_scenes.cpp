@@ -1,6 +1,8 @@
 // The drying examples (examples/drying/in.drying_sevencell, in.drying_unitcell) through two short
 // stages (1.0, 0.8; 2 increments, 800- and 2000-step caps): the scenes build and run with their calibrated
 // laws, the fluid mass follows the law exactly, nothing leaks or clumps, the cells shrink. And
+// the unit cell's turgid stage with the mirrored and the own wall pressure; the seven cells'
+// turgid wall balance with the middle-lamella adhesion. And
 // examples/common/in.consistent_density with the Wendland kernel: the fluid starts with a density
 // proportional to the Wendland summation density (the pair style's kernel), not the cubic one.
 #include "plantcell_drying.h"
@@ -12,7 +14,7 @@ using namespace PlantCellTest;
 
 namespace {
 enum { STAGE = 1, X, AREA, DIAM, PERIM, ROUND, ELONG, COMPACT, TURGOR, DENSITY, CONSIST, LEAKS,
-       DMIN, NEIGH, MASS };
+       DMIN, NEIGH, MASS, THICK, STEPS, CONVERGED, WALLTIME, NEIGHBOUR_LOAD };
 const std::string source = PLANTCELL_SOURCE_DIR;
 
 std::string short_schedule(const std::string &scene, int max_steps)
@@ -62,6 +64,42 @@ TEST_F(DryingScenes, UnitCellDriesWithFixedNeighbourhoods)
   // the heavier unit-cell particles are less damped: 2000 steps after a 2-increment ramp the
   // fluid still oscillates (dmin 0.25 there; 0.71 or more at the ends of the example's stages)
   expect_sound_stage(0.50, 0.1);
+}
+
+// the turgid stage of the unit cell (its full 16 us): the wall particles' own (continuity)
+// density settles above the fluid's next to them (wall 584 against fluid 171 kPa gauge), so with
+// wall_pressure own the wall carries 5.3 % more than P r T; mirrored, it carries the turgor
+TEST_F(DryingScenes, UnitCellWallCarriesTheTurgorWithTheMirroredWallPressure)
+{
+  const std::string turgid = "variable potentials index " + source +
+      "/potentials/apple.plantcell\nvariable common index " + source +
+      "/examples/common\nvariable schedule index 1.0\ninclude " + source +
+      "/examples/drying/in.drying_unitcell\n";
+  command("variable wall_pressure index mirror\n" + turgid);
+  EXPECT_NEAR(row(1, TURGOR), 187.0, 2.0);    // kPa, the example's calibrated turgid state
+  EXPECT_LT(std::fabs(row(1, CONSIST)), 0.01);    // 0.21 % measured
+  lmp.reset(make_lammps(MPI_COMM_WORLD));
+  command("variable wall_pressure index own\n" + turgid);
+  EXPECT_GT(row(1, CONSIST), 0.03);    // 5.2 % measured (at 195 kPa)
+}
+
+// the turgid stage of the seven cells (16 us): the neighbours' adhesion pulls on each wall, so
+// the wall carries more than P r T (consistency +2.4 %), by the neighbour load (+2.1 %, the
+// adhesion's virial about the cell's centroid over its perimeter); without adhesion both vanish
+TEST_F(DryingScenes, SevenCellsWallBalanceIncludesTheNeighbourLoad)
+{
+  const std::string turgid = "variable potentials index " + source +
+      "/potentials/apple.plantcell\nvariable common index " + source +
+      "/examples/common\nvariable schedule index 1.0\ninclude " + source +
+      "/examples/drying/in.drying_sevencell\n";
+  command(turgid);
+  EXPECT_GT(row(1, NEIGHBOUR_LOAD), 0.01);
+  EXPECT_GT(row(1, CONSIST), 0.01);
+  EXPECT_LT(std::fabs(row(1, CONSIST) - row(1, NEIGHBOUR_LOAD)), 0.005);    // 0.3 % measured
+  lmp.reset(make_lammps(MPI_COMM_WORLD));
+  command("variable adhesion index 0.0\n" + turgid);
+  EXPECT_EQ(row(1, NEIGHBOUR_LOAD), 0.0);
+  EXPECT_LT(std::fabs(row(1, CONSIST)), 0.005);
 }
 
 TEST_F(DryingScenes, ConsistentDensityUsesThePairKernel)

@@ -19,35 +19,36 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 namespace {
-constexpr int NCOL = 19;    // FixPlantCellDrying::NCOLUMNS
+constexpr int NCOL = 20;    // FixPlantCellDrying::NCOLUMNS
 enum { STAGE, X, AREA, DIAM, PERIM, ROUND, ELONG, COMPACT, TURGOR, DENSITY, CONSIST, LEAKS,
-       DMIN, NEIGH, MASS, THICK, STEPS, CONVERGED, WALLTIME };
+       DMIN, NEIGH, MASS, THICK, STEPS, CONVERGED, WALLTIME, NEIGHBOUR_LOAD };
 }    // namespace
 
 class FixDrying : public LammpsTest {
  protected:
   // the stage rows of a schedule interrupted in stage 3 (after 1000 steps) and continued from a
-  // restart file equal those of the uninterrupted run to 1e-6
-  void expect_restart_continues(const std::string &extra)
+  // restart file equal those of the uninterrupted run to 1e-6 (pair_extra: pair_style settings)
+  void expect_restart_continues(const std::string &extra, const std::string &pair_extra = "")
   {
     // the reference run also breaks at step 1000 (a setup re-builds the neighbour lists and
     // re-sorts the atoms, as read_restart does): the clumping fluid of the later stages amplifies
     // the round-off of another summation order beyond 1e-6
-    command(drying_deck(capped_fix(extra)));
+    command(drying_deck(capped_fix(extra), pair_extra));
     command("run 1000\nrun 100000");
     const auto straight = rows(4);
 
     const std::string file = "fix_drying_test.restart";
     auto first = std::unique_ptr<LAMMPS_NS::LAMMPS>(make_lammps(MPI_COMM_WORLD));
-    run_commands(first.get(), drying_deck(capped_fix(extra)) + "run 1000\nwrite_restart " + file);
+    run_commands(first.get(), drying_deck(capped_fix(extra), pair_extra) + "run 1000\nwrite_restart " + file);
     first.reset();
     lmp.reset(make_lammps(MPI_COMM_WORLD));
     command("read_restart " + file + "\nfix integrate all plantcell/integrate\nfix plane all enforce2d\n" +
             drying_setup() + "group fluid type 1\n" + capped_fix(extra) + "\nrun 100000");
     const auto resumed = rows(4);
     for (int s = 0; s < 4; s++)
-      for (int c = 0; c < WALLTIME; c++)
-        EXPECT_NEAR(resumed[s][c], straight[s][c], 1e-6 * std::max(1.0, std::fabs(straight[s][c])))
+      for (int c = 0; c < NCOL; c++)
+        if (c != WALLTIME)
+          EXPECT_NEAR(resumed[s][c], straight[s][c], 1e-6 * std::max(1.0, std::fabs(straight[s][c])))
             << extra << " stage " << s + 1 << " column " << c + 1;
     if (rank() == 0) std::remove(file.c_str());
   }
@@ -221,10 +222,11 @@ TEST_F(FixDrying, RestartContinuesTheScheduleIdentically)
 }
 
 // the per-cell gradient factors are measured again at the setup of the continued run from the
-// restored state, as the uninterrupted run measures them at its check of that step
+// restored state, as the uninterrupted run measures them at its check of that step; with the
+// background pressure of the drying examples (no tensile clumping to amplify round-off)
 TEST_F(FixDrying, RestartWithTheVirialCorrectionContinuesIdentically)
 {
-  expect_restart_continues("ambient 50 virial_correction yes");
+  expect_restart_continues("ambient 200 virial_correction yes solids 0.9 contraction 0.02", "background 200");
 }
 
 TEST_F(FixDrying, RestartRefusesAnotherSchedule)

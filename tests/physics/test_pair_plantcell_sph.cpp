@@ -101,6 +101,38 @@ TEST_F(PairSPH, TwoFluidParticlesPressureViscosityContinuity)
   }
 }
 
+// a fluid-wall pair of one cell (no contact law in range): with wall_pressure mirror (default)
+// the pair acts with the fluid's P/rho^2 twice and only the fluid's density changes, by 2 m_w;
+// with own, with both pressures, both densities change, as two fluid particles
+TEST_F(PairSPH, FluidWallPairMirroredOrOwnPressure)
+{
+  for (const std::string mode : {"mirror", "own"}) {
+    SCOPED_TRACE("wall_pressure " + mode);
+    lmp.reset(make_lammps(MPI_COMM_WORLD));
+    command(small_box(2, "wall_pressure " + mode));
+    const double rho_f = 1.01, rho_w = 1.004;
+    command(atom(1, 1, 0.0, 0.0, rho_f, 0.3, 0.0) + atom(2, 1, 4.0, 1.0, rho_w, 0.0, 0.2));
+    command("run 0 post no");
+    const double inv_t = 1.0 / T_SLAB, dx = -4.0, dy = -1.0, r = std::sqrt(17.0);
+    const double g = cubic_dwdr(r, H, 2) / r;
+    const double pf = K_BULK * (rho_f - 1.0) / (rho_f * rho_f);
+    const double pw = K_BULK * (rho_w - 1.0) / (rho_w * rho_w);
+    const bool mirror = mode == "mirror";
+    const double pterm = mirror ? 2.0 * pf : pf + pw;
+    const double dvx = 0.3, dvy = -0.2;
+    const double fpress = -inv_t * MASS * MASS * pterm * g;
+    const double fvisc = inv_t * MASS * MASS * 2.0 * 1.0 / (rho_f * rho_w) * g;
+    const double ex = fpress * dx + fvisc * dvx, ey = fpress * dy + fvisc * dvy;
+    EXPECT_NEAR(fx(1), ex, 1e-12 * std::fabs(ex));
+    EXPECT_NEAR(fy(1), ey, 1e-12 * std::fabs(ex));
+    EXPECT_NEAR(fx(2), -ex, 1e-12 * std::fabs(ex));
+    EXPECT_NEAR(fy(2), -ey, 1e-12 * std::fabs(ex));
+    const double ed = inv_t * MASS * (dvx * dx + dvy * dy) * g;
+    EXPECT_NEAR(drho(1), (mirror ? 2.0 : 1.0) * ed, 1e-12 * std::fabs(ed));
+    EXPECT_NEAR(drho(2), mirror ? 0.0 : ed, 1e-12 * std::fabs(ed));
+  }
+}
+
 TEST_F(PairSPH, ArtificialViscosityTaitAndBackgroundPressure)
 {
   command(small_box(2, "eos tait gamma 7 background 50.0 kernel wendland"));
