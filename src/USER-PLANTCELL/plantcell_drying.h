@@ -47,15 +47,38 @@ inline double stiffness_factor(double x, double stiffening)
   return 1.0 + stiffening * (1.0 - x);
 }
 
+// moisture of a cell that dries at `rate` times the schedule's pace: its water loss is rate times
+// the schedule's, 1 - x_c = rate (1 - x). Written as x + (1 - rate)(1 - x) so that rate 1 gives x
+// bit for bit (1 - (1 - x) rounds for x < 0.5)
+inline double cell_moisture(double x, double rate)
+{
+  return x + (1.0 - rate) * (1.0 - x);
+}
+
+// the moisture range of the drying laws (a schedule entry, a cell's own moisture): (0, 1]
+inline bool valid_moisture(double x)
+{
+  return x > 0.0 && x <= 1.0;
+}
+
 // a drying schedule is a strictly decreasing list of x in (0, 1]; returns the index of the first
 // bad entry, or -1 if the schedule is valid
 inline int invalid_schedule_entry(const std::vector<double> &schedule)
 {
   for (size_t k = 0; k < schedule.size(); k++) {
-    if (!(schedule[k] > 0.0 && schedule[k] <= 1.0)) return (int) k;
+    if (!valid_moisture(schedule[k])) return (int) k;
     if (k > 0 && !(schedule[k] < schedule[k - 1])) return (int) k;
   }
   return schedule.empty() ? 0 : -1;
+}
+
+// index of the first schedule entry at which a cell drying at `rate` (> 0) leaves the moisture
+// range (its own x_c <= 0: more water lost than it had), or -1 if it stays in range throughout
+inline int first_stage_beyond_dry(const std::vector<double> &schedule, double rate)
+{
+  for (size_t k = 0; k < schedule.size(); k++)
+    if (!valid_moisture(cell_moisture(schedule[k], rate))) return (int) k;
+  return -1;
 }
 
 // Stage convergence: the kinetic energy has decayed below `ke_tolerance` times its largest value

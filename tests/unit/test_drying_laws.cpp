@@ -1,5 +1,5 @@
-// Drying laws: mass bookkeeping, thickness, wall contraction and stiffening, schedules,
-// stage convergence.
+// Drying laws: mass bookkeeping, thickness, wall contraction and stiffening, per-cell moisture,
+// schedules, stage convergence.
 #include "plantcell_drying.h"
 
 #include <gtest/gtest.h>
@@ -34,6 +34,39 @@ TEST(DryingLaws, WallContractionAndStiffening)
   EXPECT_NEAR(rest_length_factor(0.2, 0.3), 0.76, 1e-15);
   EXPECT_DOUBLE_EQ(stiffness_factor(1.0, 2.0), 1.0);
   EXPECT_NEAR(stiffness_factor(0.4, 2.0), 2.2, 1e-15);
+}
+
+TEST(DryingLaws, CellMoistureScalesTheWaterLoss)
+{
+  // 1 - x_c = rate (1 - x): a cell at rate 1.2 has lost 1.2 times the schedule's water
+  EXPECT_NEAR(cell_moisture(0.6, 1.2), 0.52, 1e-15);
+  EXPECT_NEAR(cell_moisture(0.2, 0.8), 0.36, 1e-15);
+  for (double x : {1.0, 0.8, 0.37, 0.2, 0.05})
+    for (double rate : {0.3, 0.8, 1.2, 2.5}) {
+      EXPECT_NEAR(1.0 - cell_moisture(x, rate), rate * (1.0 - x), 1e-15) << x << " " << rate;
+      // the faster cell is the drier one
+      EXPECT_LE(cell_moisture(x, rate + 0.1), cell_moisture(x, rate));
+    }
+  // every cell starts fresh; rate 1 is the schedule itself, bit for bit, also where
+  // 1 - (1 - x) rounds
+  EXPECT_EQ(cell_moisture(1.0, 1.7), 1.0);
+  for (double x : {1.0, 0.8, 0.6, 0.4, 0.2, 0.05, 0.1 / 3.0}) EXPECT_EQ(cell_moisture(x, 1.0), x);
+  EXPECT_NE(1.0 - (1.0 - 0.2), 0.2);    // why the law is not written 1 - rate (1 - x)
+  // the cell's masses follow the same law of its own moisture
+  EXPECT_NEAR(mass_ratio(cell_moisture(0.5, 1.5), 0.2), 0.2 + 0.8 * 0.25, 1e-15);
+}
+
+TEST(DryingLaws, CellRatesMustLeaveSomeWaterAtEveryStage)
+{
+  const std::vector<double> schedule = {1.0, 0.8, 0.5, 0.2};
+  EXPECT_EQ(first_stage_beyond_dry(schedule, 1.0), -1);
+  EXPECT_EQ(first_stage_beyond_dry(schedule, 1.2), -1);     // x_c = 0.04 at the last stage
+  EXPECT_EQ(first_stage_beyond_dry(schedule, 1.25), 3);     // x_c = 0 there: no water left
+  EXPECT_EQ(first_stage_beyond_dry(schedule, 2.5), 2);      // x_c = -0.25 already at x = 0.5
+  EXPECT_EQ(first_stage_beyond_dry(schedule, 1e-3), -1);    // barely drying
+  EXPECT_TRUE(valid_moisture(1.0));
+  EXPECT_FALSE(valid_moisture(0.0));
+  EXPECT_FALSE(valid_moisture(1.0 + 1e-15));
 }
 
 TEST(DryingLaws, SchedulesMustDecreaseWithinUnitInterval)
