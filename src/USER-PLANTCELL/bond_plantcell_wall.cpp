@@ -5,8 +5,10 @@
    along the bond (laws in plantcell_wall.h):
      F_i = [-k (r - l0) - gamma ((v_i - v_j) . e)] e,   E = 1/2 k (r - l0)^2
    k given (k_s) or from the wall modulus, k = E_w t T / l_ref; l_ref given (rest) or the bond's
-   initial length / prestretch. The drying fix scales all rest lengths and stiffnesses through
-   PlantCell::WallModel: l0 = rest_factor l_ref, k = stiffness_factor k_ref.
+   initial length / prestretch. The drying fix scales the rest lengths and stiffnesses through
+   PlantCell::WallModel: l0 = rest_factor l_ref, k = stiffness_factor k_ref, with one factor for
+   all bonds or one per cell, looked up by the molecule ID of the bond's first atom (a scene
+   without per-cell factors runs the loop without the look-up).
    The initial length of every bond is stored per atom (PlantCell::ReferenceStore), taken once
    when the bond is first seen, and kept by restart and data files.
 ------------------------------------------------------------------------- */
@@ -24,6 +26,7 @@
 #include "plantcell_reference.h"
 #include "plantcell_wall.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -248,18 +251,20 @@ void BondPlantCellWall::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   ensure_reference();
+  const bool per_cell = !cell_rest_factor.empty() || !cell_stiff_factor.empty();
   if (damped)
-    eval<true>(eflag, vflag);
+    per_cell ? eval<true, true>(eflag, vflag) : eval<true, false>(eflag, vflag);
   else
-    eval<false>(eflag, vflag);
+    per_cell ? eval<false, true>(eflag, vflag) : eval<false, false>(eflag, vflag);
 }
 
-template <bool DAMPED> void BondPlantCellWall::eval(int eflag, int /*vflag*/)
+template <bool DAMPED, bool PER_CELL> void BondPlantCellWall::eval(int eflag, int /*vflag*/)
 {
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
   const tagint *tag = atom->tag;
+  const tagint *molecule = atom->molecule;
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;
@@ -279,8 +284,8 @@ template <bool DAMPED> void BondPlantCellWall::eval(int eflag, int /*vflag*/)
 
     double l_ref, k_ref;
     reference(type, i1, tag[i2], l_ref, k_ref);
-    const double l0 = rest_factor * l_ref;
-    const double k = stiff_factor * k_ref;
+    const double l0 = (PER_CELL ? rest_length_factor(molecule[i1]) : rest_factor) * l_ref;
+    const double k = (PER_CELL ? stiffness_factor(molecule[i1]) : stiff_factor) * k_ref;
 
     double fr = spring_force(k, l0, r);
     if (DAMPED) {
@@ -322,8 +327,9 @@ double BondPlantCellWall::single(int type, double rsq, int i, int j, double &ffo
   }
   double l_ref, k_ref;
   reference(type, owner, tag[partner], l_ref, k_ref);
-  const double l0 = rest_factor * l_ref;
-  const double k = stiff_factor * k_ref;
+  const tagint cell = atom->molecule_flag ? atom->molecule[owner] : 0;
+  const double l0 = rest_length_factor(cell) * l_ref;
+  const double k = stiffness_factor(cell) * k_ref;
   const double r = sqrt(rsq);
   double fr = spring_force(k, l0, r);
   if (gamma[type] > 0.0 && r > 0.0) {
@@ -346,29 +352,75 @@ double BondPlantCellWall::single(int type, double rsq, int i, int j, double &ffo
 double BondPlantCellWall::equilibrium_distance(int type)
 {
   // with `rest geometry`: the longest rest length once the initial lengths are known, else 0
-  if (rest[type] > 0.0) return rest_factor * rest[type];
-  return rest_factor * max_length[type] / prestretch[type];
+  const double factor = cell_rest_factor.empty()
+      ? rest_factor
+      : *std::max_element(cell_rest_factor.begin(), cell_rest_factor.end());
+  if (rest[type] > 0.0) return factor * rest[type];
+  return factor * max_length[type] / prestretch[type];
 }
 
 /* ---------------------------------------------------------------------- */
 
+namespace {
+void check_factor(Error *error, const char *what, double factor)
+{
+  if (!(factor > 0.0))
+    error->all(FLERR, "Bond plantcell/wall: {} factor {} must be > 0", what, factor);
+}
+}    // namespace
+
 void BondPlantCellWall::set_rest_length_factor(double factor)
 {
-  if (factor <= 0.0)
-    error->all(FLERR, "Bond plantcell/wall: rest-length factor {} must be > 0", factor);
+  check_factor(error, "rest-length", factor);
   rest_factor = factor;
+  cell_rest_factor.clear();
 }
 
 void BondPlantCellWall::set_stiffness_factor(double factor)
 {
-  if (factor <= 0.0)
-    error->all(FLERR, "Bond plantcell/wall: stiffness factor {} must be > 0", factor);
+  check_factor(error, "stiffness", factor);
   stiff_factor = factor;
+  cell_stiff_factor.clear();
+}
+
+void BondPlantCellWall::set_rest_length_factors(const std::vector<double> &per_molecule)
+{
+  check_cell_factors("rest-length", per_molecule);
+  cell_rest_factor = per_molecule;
+}
+
+void BondPlantCellWall::set_stiffness_factors(const std::vector<double> &per_molecule)
+{
+  check_cell_factors("stiffness", per_molecule);
+  cell_stiff_factor = per_molecule;
 }
 
 /* ----------------------------------------------------------------------
-   smallest stable time step over all wall bonds (collective); may be called before init_style()
-   and before the bond list exists: it walks the per-atom bond lists
+   per-cell factors: positive, and one for the molecule ID of every atom that stores a bond (the
+   bond list's first atom) on any rank (collective)
+------------------------------------------------------------------------- */
+
+void BondPlantCellWall::check_cell_factors(const char *what,
+                                           const std::vector<double> &per_molecule)
+{
+  if (!atom->molecule_flag)
+    error->all(FLERR, "Bond plantcell/wall: per-cell {} factors need molecule IDs (cells)", what);
+  tagint local = -1, largest = -1;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->num_bond[i] > 0) local = MAX(local, atom->molecule[i]);
+  MPI_Allreduce(&local, &largest, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (largest >= (tagint) per_molecule.size())
+    error->all(FLERR,
+               "Bond plantcell/wall: {} per-cell {} factors (molecule IDs 0 to {}) do not "
+               "cover the bonds of molecule ID {}",
+               per_molecule.size(), what, (bigint) per_molecule.size() - 1, largest);
+  for (double factor : per_molecule) check_factor(error, what, factor);
+}
+
+/* ----------------------------------------------------------------------
+   smallest stable time step over all wall bonds, each with its own (cell's) stiffness factor
+   (collective); may be called before init_style() and before the bond list exists: it walks the
+   per-atom bond lists
 ------------------------------------------------------------------------- */
 
 double BondPlantCellWall::timestep_limit()
@@ -393,7 +445,8 @@ double BondPlantCellWall::timestep_limit()
     reference(types[n], owners[n], partners[n], l_ref, k_ref);
     const double mi = atom_mass(lmp, owners[n]);
     const double mj = found[n].mass;
-    dt = MIN(dt, spring_timestep(stiff_factor * k_ref, mi, mj));
+    const tagint cell = atom->molecule_flag ? atom->molecule[owners[n]] : 0;
+    dt = MIN(dt, spring_timestep(stiffness_factor(cell) * k_ref, mi, mj));
     if (gamma[types[n]] > 0.0) dt = MIN(dt, dashpot_timestep(gamma[types[n]], mi, mj));
   }
   double dt_all;
@@ -445,7 +498,8 @@ void BondPlantCellWall::read_restart_settings(FILE *fp)
 
 /* ----------------------------------------------------------------------
    Bond Coeffs lines, read back by coeff(); the initial lengths are in the section of the
-   storage fix, the drying factors are not kept (restart files keep them)
+   storage fix, the drying factors are not kept (restart files keep the global ones; the drying
+   fix sets the per-cell ones again at init)
 ------------------------------------------------------------------------- */
 
 void BondPlantCellWall::write_data(FILE *fp)

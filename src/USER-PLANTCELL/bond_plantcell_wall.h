@@ -14,6 +14,8 @@ BondStyle(plantcell/wall,BondPlantCellWall);
 #include "bond.h"
 #include "plantcell_model.h"
 
+#include <vector>
+
 namespace PlantCell {
 class ReferenceStore;
 }
@@ -37,9 +39,17 @@ class BondPlantCellWall : public Bond, public PlantCell::WallModel {
 
   // PlantCell::WallModel
   void set_rest_length_factor(double factor) override;
-  double rest_length_factor() const override { return rest_factor; }
+  void set_rest_length_factors(const std::vector<double> &per_molecule) override;
+  double rest_length_factor(tagint molecule) const override
+  {
+    return cell_rest_factor.empty() ? rest_factor : cell_rest_factor[molecule];
+  }
   void set_stiffness_factor(double factor) override;
-  double stiffness_factor() const override { return stiff_factor; }
+  void set_stiffness_factors(const std::vector<double> &per_molecule) override;
+  double stiffness_factor(tagint molecule) const override
+  {
+    return cell_stiff_factor.empty() ? stiff_factor : cell_stiff_factor[molecule];
+  }
   double timestep_limit() override;
 
  private:
@@ -54,6 +64,8 @@ class BondPlantCellWall : public Bond, public PlantCell::WallModel {
   double *gamma;           // dashpot coefficient (force time/distance)
 
   double rest_factor, stiff_factor;    // drying: l0 = rest_factor l_ref, k = stiff_factor k_ref
+  // per-cell drying factors by molecule ID, instead of the global ones while not empty
+  std::vector<double> cell_rest_factor, cell_stiff_factor;
   bool damped;                         // some type has gamma > 0
   bool reference_ready;                // every local bond has its initial length stored
   double *max_length;                  // longest initial length per type (all ranks)
@@ -63,7 +75,8 @@ class BondPlantCellWall : public Bond, public PlantCell::WallModel {
   void ensure_reference();
   // reference rest length and stiffness of a bond of `type` stored at local atom `owner`
   void reference(int type, int owner, tagint partner, double &l_ref, double &k_ref) const;
-  template <bool DAMPED> void eval(int eflag, int vflag);
+  void check_cell_factors(const char *what, const std::vector<double> &per_molecule);
+  template <bool DAMPED, bool PER_CELL> void eval(int eflag, int vflag);
 };
 
 }    // namespace LAMMPS_NS

@@ -12,6 +12,8 @@
 #ifndef LMP_PLANTCELL_MODEL_H
 #define LMP_PLANTCELL_MODEL_H
 
+#include "lmptype.h"
+
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -48,19 +50,26 @@ class FluidModel {
   virtual void density_rate(double *rate, double lag) = 0;
 };
 
-// bond_style plantcell/wall: wall stretching; the drying fix changes the rest state through this
+// bond_style plantcell/wall: wall stretching; the drying fix changes the rest state through this.
+// A bond belongs to the cell (molecule ID) of its first atom. The setters are collective calls.
 class WallModel {
  protected:
   ~WallModel() = default;    // not deleted through the interface
 
  public:
-  // rest length of every wall bond = factor * its initial rest length (wall contraction)
+  // rest length of a wall bond of cell m = factor(m) * its initial rest length (wall
+  // contraction): one factor for every cell, or per_molecule[m] indexed by molecule ID (covering
+  // every molecule ID of the bonds) until the next global setting
   virtual void set_rest_length_factor(double factor) = 0;
-  virtual double rest_length_factor() const = 0;
-  // stiffness of every wall bond = factor * its initial stiffness (wall stiffening)
+  virtual void set_rest_length_factors(const std::vector<double> &per_molecule) = 0;
+  virtual double rest_length_factor(LAMMPS_NS::tagint molecule) const = 0;
+  // stiffness of a wall bond of cell m = factor(m) * its initial stiffness (wall stiffening),
+  // global or per molecule ID as above
   virtual void set_stiffness_factor(double factor) = 0;
-  virtual double stiffness_factor() const = 0;
-  // largest stable explicit time step of the wall springs, over all ranks (collective call)
+  virtual void set_stiffness_factors(const std::vector<double> &per_molecule) = 0;
+  virtual double stiffness_factor(LAMMPS_NS::tagint molecule) const = 0;
+  // largest stable explicit time step of the wall springs (each bond with its own stiffness
+  // factor), over all ranks (collective call)
   virtual double timestep_limit() = 0;
 };
 

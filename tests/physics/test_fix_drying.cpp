@@ -93,7 +93,7 @@ TEST_F(FixDrying, MassFollowsTheLawExactlyAndTheRunEndsWithTheSchedule)
   // the wall carries the contraction law of the last stage
   auto wall = dynamic_cast<PlantCell::WallModel *>(lmp->force->bond);
   ASSERT_NE(wall, nullptr);
-  EXPECT_NEAR(wall->rest_length_factor(), PlantCell::rest_length_factor(0.05, 0.3), 1e-15);
+  EXPECT_NEAR(wall->rest_length_factor(1), PlantCell::rest_length_factor(0.05, 0.3), 1e-15);
   // the cell shrank and its reference stage is itself
   EXPECT_DOUBLE_EQ(r[0][AREA], 1.0);
   EXPECT_LT(r[3][AREA], 0.9);

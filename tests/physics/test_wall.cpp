@@ -1,7 +1,8 @@
 // bond plantcell/wall and angle plantcell/bend driven through LAMMPS: hand-computed forces,
 // forces against finite differences of the energy, Newton's third law, a damped ring relaxing
 // with conserved momentum, compute bond/local through single(), restart and data-file round
-// trips that keep the reference state, the time-step limits, and bad input.
+// trips that keep the reference state, the time-step limits, per-cell drying factors (also in a
+// bond_style hybrid), and bad input.
 #include "plantcell_model.h"
 #include "plantcell_test.h"
 #include "plantcell_wall.h"
@@ -13,6 +14,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 using namespace PlantCellTest;
 using namespace PlantCell;
@@ -267,7 +269,7 @@ TEST_F(Wall, RestartContinuesExactly)
   lmp.reset(make_lammps(MPI_COMM_WORLD));
   command("read_restart " + file + "\n" + RUN_SETUP +
           "fix 1 all nve\nfix 2 all enforce2d\ntimestep 0.001\nrun 100 post no");
-  EXPECT_DOUBLE_EQ(dynamic_cast<WallModel *>(lmp->force->bond)->rest_length_factor(), 0.97);
+  EXPECT_DOUBLE_EQ(dynamic_cast<WallModel *>(lmp->force->bond)->rest_length_factor(0), 0.97);
   const auto x = peratom_by_tag("x", 0), y = peratom_by_tag("x", 1);
   ASSERT_EQ(x.size(), x_ref.size());
   for (const auto &kv : x_ref) {
@@ -322,6 +324,122 @@ TEST_F(Wall, NewtonBondOffGivesTheSameForces)
     } else {
       for (const auto &kv : fx()) EXPECT_NEAR(kv.second, on_x.at(kv.first), 1e-12 * 100);
       for (const auto &kv : fy()) EXPECT_NEAR(kv.second, on_y.at(kv.first), 1e-12 * 100);
+    }
+  }
+}
+
+// two jittered rings of 9, cells (molecule IDs) 1 and 2, with `bond_style` and its bond_coeff
+namespace {
+std::string two_cells(const std::string &bond_style, const std::string &coeff)
+{
+  return box() + ring(9, 10.0, 0.1) + ring(9, 12.0, -0.1) +
+      "group second id 10:18\ndisplace_atoms second move 30 0 0 units box\n"
+      "set atom 1*9 mol 1\nset atom 10*18 mol 2\n"
+      "bond_style " + bond_style + "\nbond_coeff " + coeff +
+      "\nangle_style zero\nangle_coeff *\n" + ring_topology(9) + ring_topology(9, 10) + RUN_SETUP +
+      "velocity all create 1e-3 4711 dist gaussian\n";
+}
+std::string error_of_call(const std::function<void()> &call)
+{
+  try {
+    call();
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    return e.what();
+  }
+  return "";
+}
+}    // namespace
+
+TEST_F(Wall, PerCellFactorsScaleEachCellsBondsAlone)
+{
+  const std::string coeff = "1 k_s 100.0 rest geometry prestretch 1.1 damping 3.0";
+  command(two_cells("plantcell/wall", coeff));
+  auto *wall = dynamic_cast<WallModel *>(lmp->force->bond);
+  ASSERT_NE(wall, nullptr);
+  // reference runs with global factors: (0.9, 1.5) and (0.8, 3.0)
+  auto forces = [&]() {
+    command("run 0 post no");
+    return std::make_pair(fx(), fy());
+  };
+  wall->set_rest_length_factor(0.9);
+  wall->set_stiffness_factor(1.5);
+  const auto first = forces();
+  const double dt_first = wall->timestep_limit();
+  wall->set_rest_length_factor(0.8);
+  wall->set_stiffness_factor(3.0);
+  const auto second = forces();
+  const double dt_second = wall->timestep_limit();
+  EXPECT_LT(dt_second, dt_first);
+
+  // the same factor for every cell is the global factor, bit for bit
+  wall->set_rest_length_factors({7.0, 0.9, 0.9});    // molecule ID 0 has no bonds
+  wall->set_stiffness_factors({7.0, 1.5, 1.5});
+  EXPECT_EQ(wall->rest_length_factor(2), 0.9);
+  const auto same = forces();
+  for (const auto &kv : first.first) {
+    EXPECT_EQ(same.first.at(kv.first), kv.second) << "atom " << kv.first;
+    EXPECT_EQ(same.second.at(kv.first), first.second.at(kv.first)) << "atom " << kv.first;
+  }
+  EXPECT_EQ(wall->timestep_limit(), dt_first);
+
+  // cell 1 with the first factors, cell 2 with the second: each ring feels only its own
+  wall->set_rest_length_factors({1.0, 0.9, 0.8});
+  wall->set_stiffness_factors({1.0, 1.5, 3.0});
+  const auto mixed = forces();
+  for (const auto &kv : mixed.first) {
+    const auto &ref = kv.first <= 9 ? first : second;
+    EXPECT_EQ(kv.second, ref.first.at(kv.first)) << "atom " << kv.first;
+    EXPECT_EQ(mixed.second.at(kv.first), ref.second.at(kv.first)) << "atom " << kv.first;
+  }
+  EXPECT_NE(mixed.first.at(1), second.first.at(1));    // the factors differ where it matters
+  // the stable time step is that of the stiffest cell
+  EXPECT_EQ(wall->timestep_limit(), dt_second);
+  EXPECT_EQ(wall->stiffness_factor(1), 1.5);
+  EXPECT_EQ(wall->stiffness_factor(2), 3.0);
+  // the longest rest length of the bond type is that of the least contracted cell
+  EXPECT_GT(lmp->force->bond->equilibrium_distance(1), 0.0);
+
+  // the global setter returns every cell to one factor
+  wall->set_rest_length_factor(0.9);
+  wall->set_stiffness_factor(1.5);
+  const auto global = forces();
+  for (const auto &kv : global.first) EXPECT_EQ(kv.second, first.first.at(kv.first));
+
+  // bad per-cell factors
+  auto short_vector = [&]() { wall->set_rest_length_factors({1.0, 0.9}); };
+  EXPECT_THAT(error_of_call(short_vector),
+              HasSubstr("2 per-cell rest-length factors (molecule IDs 0 to 1) do not cover the "
+                        "bonds of molecule ID 2"));
+  auto zero = [&]() { wall->set_stiffness_factors({1.0, 0.9, 0.0}); };
+  EXPECT_THAT(error_of_call(zero), HasSubstr("stiffness factor 0 must be > 0"));
+  auto negative = [&]() { wall->set_rest_length_factor(-0.5); };
+  EXPECT_THAT(error_of_call(negative), HasSubstr("rest-length factor -0.5 must be > 0"));
+}
+
+// through bond_style hybrid (the drying fix sets the factors of every plantcell/wall sub-style)
+TEST_F(Wall, PerCellFactorsWorkInABondHybrid)
+{
+  const std::string coeff = "1 k_s 100.0 rest geometry prestretch 1.1 damping 3.0";
+  std::map<long, double> plain_x, plain_y;
+  for (const bool hybrid : {false, true}) {
+    lmp.reset(make_lammps(MPI_COMM_WORLD));
+    command(two_cells(hybrid ? "hybrid plantcell/wall zero" : "plantcell/wall",
+                      hybrid ? "1 plantcell/wall k_s 100.0 rest geometry prestretch 1.1 damping 3.0"
+                             : coeff));
+    WallModel *wall = dynamic_cast<WallModel *>(lmp->force->bond);
+    if (hybrid) {
+      ASSERT_EQ(wall, nullptr);
+      wall = dynamic_cast<WallModel *>(lmp->force->bond_match("plantcell/wall"));
+    }
+    ASSERT_NE(wall, nullptr);
+    wall->set_rest_length_factors({1.0, 0.9, 0.8});
+    wall->set_stiffness_factors({1.0, 1.5, 3.0});
+    command("run 0 post no");
+    if (!hybrid) {
+      plain_x = fx(), plain_y = fy();
+    } else {
+      for (const auto &kv : fx()) EXPECT_EQ(kv.second, plain_x.at(kv.first));
+      for (const auto &kv : fy()) EXPECT_EQ(kv.second, plain_y.at(kv.first));
     }
   }
 }
