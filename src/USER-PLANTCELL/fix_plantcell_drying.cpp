@@ -21,6 +21,10 @@
    factor of every cell to kappa = A / sum_i V_i G_i (plantcell_gradient.h; A the area of its
    wall polygon), so that the SPH fluid transmits its whole pressure to the wall: without it the
    wall force falls short by 1 - 1/kappa (~5 %) times (background + turgor)/turgor.
+   With `cell_rate v_name` every cell (molecule ID) dries at its own rate r_c, taken once from an
+   atom-style variable on the group's atoms at the first setup: the cell follows its own moisture
+   x_c = 1 - r_c (1 - x) through the same laws (per-atom masses; per-cell wall factors through
+   PlantCell::WallModel), x being the schedule's (ramped) moisture.
 ------------------------------------------------------------------------- */
 
 #include "fix_plantcell_drying.h"
@@ -35,6 +39,7 @@
 #include "fix_plantcell_fn.h"
 #include "force.h"
 #include "group.h"
+#include "input.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -46,6 +51,7 @@
 #include "plantcell_rhosum.h"
 #include "timer.h"
 #include "update.h"
+#include "variable.h"
 
 #include <cmath>
 #include <cstring>
@@ -62,7 +68,7 @@ std::string joined(const std::vector<double> &values)
   for (double v : values) s += (s.empty() ? "" : " ") + fmt::format("{}", v);
   return s;
 }
-constexpr int RESTART_FORMAT = 1;    // version of the restart record
+constexpr int RESTART_FORMAT = 2;    // version of the restart record (2: per-cell rates)
 enum CommStage { COMM_MASS, COMM_RHO };
 const char *const COLUMN_NAMES[FixPlantCellDrying::NCOLUMNS] = {
     "stage",       "x",         "A/A0",    "D/D0",        "P/P0",    "R/R0",         "elongation",
@@ -74,7 +80,7 @@ const char *const COLUMN_NAMES[FixPlantCellDrying::NCOLUMNS] = {
    fix ID group plantcell/drying cell CELL_ID [schedule x1 x2 ...] [solids S]
        [thickness plane|isotropic] [contraction C] [stiffening K] [kernel NAME] [every N]
        [ke_tol F] [area_tol F] [max_steps N] [ramp M] [ambient P] [virial_correction yes|no]
-       [file NAME]
+       [cell_rate v_NAME] [file NAME]
 ------------------------------------------------------------------------- */
 
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
@@ -85,7 +91,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     stage_start(-1), have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0),
     ref_roundness(0.0), fresh_mass(0.0), fresh_thickness(0.0), thickness(0.0),
     convergence(1e-3, 1e-4), cell(nullptr), fluid(nullptr), list(nullptr), stopped_run(false),
-    stage_wall_start(0.0), comm_stage(COMM_MASS)
+    rates_evaluated(false), stage_wall_start(0.0), comm_stage(COMM_MASS)
 {
   if (narg < 5 || strcmp(arg[3], "cell") != 0)
     error->all(FLERR,
@@ -173,6 +179,14 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
         virial_correction = 0;
       else
         error->all(FLERR, "Fix plantcell/drying: virial_correction '{}' must be yes or no", flag);
+    } else if (key == "cell_rate") {
+      const std::string name = value("cell_rate");
+      if (name.rfind("v_", 0) != 0 || name.size() < 3)
+        error->all(FLERR,
+                   "Fix plantcell/drying: cell_rate '{}' must name an atom-style variable as "
+                   "v_name",
+                   name);
+      rate_variable = name.substr(2);
     } else if (key == "file") {
       file = value("file");
     } else
@@ -311,6 +325,31 @@ void FixPlantCellDrying::init()
     }
   }
 
+  if (!rate_variable.empty()) {
+    const int ivar = input->variable->find(rate_variable.c_str());
+    if (ivar < 0)
+      error->all(FLERR, "Fix plantcell/drying: variable {} of cell_rate does not exist",
+                 rate_variable);
+    if (!input->variable->atomstyle(ivar))
+      error->all(FLERR, "Fix plantcell/drying: variable {} of cell_rate is not atom-style",
+                 rate_variable);
+    if (!atom->molecule_flag)
+      error->all(FLERR, "Fix plantcell/drying: cell_rate needs molecule IDs (the cells)");
+    if (!atom->rmass_flag)
+      error->all(FLERR,
+                 "Fix plantcell/drying: cell_rate needs per-atom masses (fix property/atom "
+                 "rmass or an atom style with rmass): per-type masses cannot follow per-cell "
+                 "rates");
+  }
+  // a restart mid-schedule continues the masses of the rates it was run with
+  if (x_applied < 1.0 && rate_variable.empty() != cell_rates.empty())
+    error->all(FLERR,
+               "Fix plantcell/drying: the restart file continues a drying {} cell_rate at "
+               "x = {}; the fix must be defined {} it too",
+               cell_rates.empty() ? "without" : "with", x_applied,
+               cell_rates.empty() ? "without" : "with");
+  if (rate_variable.empty()) cell_rates.clear();
+
   if (ambient > 0.0 && !atom->molecular)
     error->all(FLERR,
                "Fix plantcell/drying: ambient pressure {} needs the wall rings' bonds "
@@ -356,6 +395,7 @@ void FixPlantCellDrying::setup(int)
 {
   stage_wall_start = MPI_Wtime();
   if (stage >= (int) schedule.size()) return;
+  if (!rate_variable.empty() && !rates_evaluated) evaluate_cell_rates();
   if (fresh_mass == 0.0) {
     fresh_mass = group_mass();
     if (comm->me == 0)
@@ -412,15 +452,105 @@ bool FixPlantCellDrying::ring_neighbours(int i, int &prev, int &next) const
 }
 
 /* ----------------------------------------------------------------------
+   largest molecule ID of all atoms (collective; 0 without molecule IDs)
+------------------------------------------------------------------------- */
+
+tagint FixPlantCellDrying::max_molecule() const
+{
+  tagint local = 0, largest = 0;
+  if (atom->molecule_flag)
+    for (int i = 0; i < atom->nlocal; i++) local = MAX(local, atom->molecule[i]);
+  MPI_Allreduce(&local, &largest, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  return largest;
+}
+
+/* ----------------------------------------------------------------------
+   the per-cell rates from the atom-style variable on the group's atoms: one positive value per
+   cell (its atoms must agree; min and max reduced over the ranks, so the result is exact and
+   independent of the atom order), 1 for cells without group atoms; every cell must keep some
+   water through the whole schedule. After read_restart mid-schedule the variable must give the
+   rates the state was dried with.
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::evaluate_cell_rates()
+{
+  const int nlocal = atom->nlocal;
+  std::vector<double> value(nlocal + 1, 0.0);
+  modify->clearstep_compute();
+  input->variable->compute_atom(input->variable->find(rate_variable.c_str()), igroup, value.data(),
+                                1, 0);
+  modify->addstep_compute(update->ntimestep + 1);
+
+  const tagint ncells = max_molecule() + 1;
+  std::vector<double> lo_local(ncells, HUGE_VAL), hi_local(ncells, -HUGE_VAL), lo(ncells),
+      hi(ncells);
+  const tagint *mol = atom->molecule;
+  for (int i = 0; i < nlocal; i++)
+    if (atom->mask[i] & groupbit) {
+      lo_local[mol[i]] = MIN(lo_local[mol[i]], value[i]);
+      hi_local[mol[i]] = MAX(hi_local[mol[i]], value[i]);
+    }
+  MPI_Allreduce(lo_local.data(), lo.data(), (int) ncells, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(hi_local.data(), hi.data(), (int) ncells, MPI_DOUBLE, MPI_MAX, world);
+
+  std::vector<double> rates(ncells, 1.0);
+  double slowest = HUGE_VAL, fastest = -HUGE_VAL;
+  for (tagint m = 0; m < ncells; m++) {
+    if (lo[m] > hi[m]) continue;    // no atom of the group: the schedule's pace
+    if (lo[m] != hi[m])
+      error->all(FLERR,
+                 "Fix plantcell/drying {}: cell_rate v_{} differs within cell {} (molecule ID): "
+                 "{} and {}; give every atom of a cell the same rate",
+                 id, rate_variable, m, lo[m], hi[m]);
+    const double rate = lo[m];
+    if (!(rate > 0.0))
+      error->all(FLERR, "Fix plantcell/drying {}: cell_rate {} of cell {} must be > 0", id, rate,
+                 m);
+    const int k = first_stage_beyond_dry(schedule, rate);
+    if (k >= 0)
+      error->all(FLERR,
+                 "Fix plantcell/drying {}: cell {} at cell_rate {} has no water left at stage {} "
+                 "(x = {}): its moisture 1 - rate (1 - x) = {} must be > 0",
+                 id, m, rate, k + 1, schedule[k], cell_moisture(schedule[k], rate));
+    rates[m] = rate;
+    slowest = MIN(slowest, rate);
+    fastest = MAX(fastest, rate);
+  }
+  if (x_applied < 1.0)
+    for (tagint m = 0; m < ncells; m++) {
+      const double stored = m < (tagint) cell_rates.size() ? cell_rates[m] : 1.0;
+      if (rates[m] != stored)
+        error->all(FLERR,
+                   "Fix plantcell/drying {}: cell {} has cell_rate {} but the restart file "
+                   "continues it at rate {}",
+                   id, m, rates[m], stored);
+    }
+  cell_rates = rates;
+  rates_evaluated = true;
+  if (comm->me == 0 && slowest <= fastest)
+    utils::logmesg(
+        lmp,
+        "Fix plantcell/drying: cell rates (v_{}) {:.6g} to {:.6g}: driest cell at x = {:.6g}\n",
+        rate_variable, slowest, fastest, cell_moisture(schedule.back(), fastest));
+}
+
+/* ----------------------------------------------------------------------
+   the moisture of cell (molecule ID) m at the schedule's moisture x
+------------------------------------------------------------------------- */
+
+double FixPlantCellDrying::moisture_of_cell(double x, tagint m) const
+{
+  return cell_rates.empty() ? x : cell_moisture(x, cell_rates[m]);
+}
+
+/* ----------------------------------------------------------------------
    sense and area of every ring from its signed shoelace area (unwrapped coordinates)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellDrying::measure_rings()
 {
   const tagint *mol = atom->molecule;
-  tagint maxmol_local = 0, maxmol = 0;
-  for (int i = 0; i < atom->nlocal; i++) maxmol_local = MAX(maxmol_local, mol[i]);
-  MPI_Allreduce(&maxmol_local, &maxmol, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  const tagint maxmol = max_molecule();
   std::vector<double> local(maxmol + 1, 0.0);
   ring_sense.assign(maxmol + 1, 0.0);
   const double *const *x = atom->x;
@@ -629,18 +759,23 @@ void FixPlantCellDrying::post_run()
 }
 
 /* ----------------------------------------------------------------------
-   masses, density and wall laws from x_applied to x
+   masses, density and wall laws from x_applied to x (each cell from its own moisture with
+   cell_rate)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellDrying::apply_stage(double x)
 {
-  const double factor = mass_ratio(x, solids) / mass_ratio(x_applied, solids);
+  auto mass_factor = [&](tagint m) {
+    return mass_ratio(moisture_of_cell(x, m), solids) /
+        mass_ratio(moisture_of_cell(x_applied, m), solids);
+  };
   summation_densities(before);
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   if (atom->rmass_flag) {
+    const tagint *mol = cell_rates.empty() ? nullptr : atom->molecule;
     for (int i = 0; i < nlocal; i++)
-      if (mask[i] & groupbit) atom->rmass[i] *= factor;
+      if (mask[i] & groupbit) atom->rmass[i] *= mass_factor(mol ? mol[i] : 0);
     comm_stage = COMM_MASS;
     PlantCellCompat::forward_comm(comm, this);
   } else {
@@ -649,6 +784,7 @@ void FixPlantCellDrying::apply_stage(double x)
     for (int i = 0; i < nlocal; i++)
       if (mask[i] & groupbit) local[atom->type[i]] = 1;
     MPI_Allreduce(local.data(), any.data(), atom->ntypes + 1, MPI_INT, MPI_MAX, world);
+    const double factor = mass_factor(0);    // no cell_rate (init)
     for (int t = 1; t <= atom->ntypes; t++)
       if (any[t]) atom->mass[t] *= factor;
   }
@@ -671,11 +807,27 @@ void FixPlantCellDrying::apply_stage(double x)
 
 void FixPlantCellDrying::apply_wall_laws()
 {
+  auto rest_at = [&](double x) {
+    return rest_length_factor(x, contraction);
+  };
   // the wall is a slab of thickness T too: its stretching stiffness scales with T/T0
-  const double k = stiffness_factor(x_applied, stiffening) * thickness / fresh_thickness;
+  auto stiffness_at = [&](double x) {
+    return stiffness_factor(x, stiffening) * thickness / fresh_thickness;
+  };
+  std::vector<double> cell_rest, cell_stiffness;    // per molecule ID, with cell_rate
+  for (size_t m = 0; m < cell_rates.size(); m++) {
+    const double x_cell = moisture_of_cell(x_applied, (tagint) m);
+    cell_rest.push_back(rest_at(x_cell));
+    cell_stiffness.push_back(stiffness_at(x_cell));
+  }
   for (WallModel *w : walls) {
-    w->set_rest_length_factor(rest_length_factor(x_applied, contraction));
-    w->set_stiffness_factor(k);
+    if (cell_rates.empty()) {
+      w->set_rest_length_factor(rest_at(x_applied));
+      w->set_stiffness_factor(stiffness_at(x_applied));
+    } else {
+      w->set_rest_length_factors(cell_rest);
+      w->set_stiffness_factors(cell_stiffness);
+    }
     if (stiffening > 0.0) {
       const double dt_limit = w->timestep_limit();
       if (update->dt > dt_limit)
@@ -846,7 +998,8 @@ void FixPlantCellDrying::unpack_forward_comm(int n, int first, double *buf)
 }
 
 /* ----------------------------------------------------------------------
-   restart: the schedule (must match), the stage state, the references, the finished rows
+   restart: the schedule (must match), the stage state, the references, the finished rows, the
+   per-cell rates (checked against the variable at the first setup)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellDrying::write_restart(FILE *file)
@@ -860,6 +1013,8 @@ void FixPlantCellDrying::write_restart(FILE *file)
               fresh_mass, fresh_thickness, thickness, s.ke_peak, s.previous_metric,
               (double) s.have_metric, (double) rows.size()});
   buf.insert(buf.end(), rows.begin(), rows.end());
+  buf.push_back((double) cell_rates.size());
+  buf.insert(buf.end(), cell_rates.begin(), cell_rates.end());
   if (comm->me == 0) {
     const int size = (int) (buf.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, file);
@@ -901,5 +1056,8 @@ void FixPlantCellDrying::restart(char *raw)
   convergence.restore(s);
   const size_t nrows = (size_t) buf[k++];
   rows.assign(buf + k, buf + k + nrows);
+  k += nrows;
+  const size_t ncells = (size_t) buf[k++];
+  cell_rates.assign(buf + k, buf + k + ncells);
   for (size_t r = 0; r < nrows; r += NCOLUMNS) write_row(&rows[r]);
 }

@@ -67,6 +67,7 @@ class FixPlantCellDrying : public Fix {
   int ramp;                             // increments of x per stage, one per check
   double ambient;                       // pressure outside the wall rings (= pair background)
   int virial_correction;                // 1: the pair's per-cell gradient normalisation
+  std::string rate_variable;            // atom-style variable of the per-cell rates ("": none)
   FILE *fp;
 
   // state (restart)
@@ -80,6 +81,8 @@ class FixPlantCellDrying : public Fix {
   double fresh_thickness, thickness;    // slab thickness T0 and now
   PlantCell::StageConvergence convergence;
   std::vector<double> rows;   // finished stages, NCOLUMNS each
+  // per molecule ID: drying rate of the cell (x_c = 1 - rate (1 - x)); empty without cell_rate
+  std::vector<double> cell_rates;
 
   // run
   class Compute *cell;
@@ -87,6 +90,7 @@ class FixPlantCellDrying : public Fix {
   std::vector<PlantCell::WallModel *> walls;
   class NeighList *list;
   bool stopped_run;
+  bool rates_evaluated;    // the variable evaluated by this fix instance
   double stage_wall_start;
   std::vector<double> before;    // summation densities before a mass change, per local atom
   int comm_stage;                // what pack_forward_comm sends
@@ -102,6 +106,9 @@ class FixPlantCellDrying : public Fix {
   std::vector<RingLink> ring_links;
   void measure_rings();
   void update_gradient_factors(bool report);
+  void evaluate_cell_rates();
+  double moisture_of_cell(double x, tagint molecule) const;
+  tagint max_molecule() const;
   void apply_stage(double x);
   void ramp_on();
   double stage_x_from() const;

@@ -21,6 +21,16 @@ inline std::string drying_deck(const std::string &fix_line)
   return singlecell_deck(drying_setup()) + "group fluid type 1\n" + fix_line + "\n";
 }
 
+// three cells in a row (tissue 3 1, molecule IDs 1-3, 752 atoms each) with per-atom masses
+// (fix property/atom rmass) and the atom-style variable `rate` = 0.8, 1.0, 1.2 by cell, ready for
+// a fix plantcell/drying `fix_line`
+inline std::string rates_deck(const std::string &fix_line)
+{
+  std::string deck = scene_deck("tissue 3 1", 300.0, drying_setup());
+  deck.replace(deck.find("plantcell/create"), 0, "fix rm all property/atom rmass ghost yes\n");
+  return deck + "group fluid type 1\nvariable rate atom 0.8+0.2*(mol-1)\n" + fix_line + "\n";
+}
+
 // a schedule whose stages all end at the step cap (tolerances that cannot be met), so that runs
 // on other processor counts or from a restart stop at the same steps
 inline std::string capped_fix(const std::string &extra = "")
