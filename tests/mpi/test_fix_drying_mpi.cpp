@@ -1,5 +1,6 @@
 // fix plantcell/drying through a capped schedule: the stage rows on this communicator equal
-// those of a serial run (MPI_COMM_SELF) to 1e-6, also with the virial correction.
+// those of a serial run (MPI_COMM_SELF) to 1e-6, also with the virial correction, and with
+// per-cell rates on three cells (where every atom's mass is the serial one bit for bit).
 #include "drying_deck.h"
 #include "plantcell_test.h"
 
@@ -28,14 +29,21 @@ class FixDryingMPI : public LammpsTest {
  protected:
   void expect_rows_equal_serial(const std::string &extra, double tolerance)
   {
-    command(drying_deck(capped_fix(extra)) + "run 100000");
+    expect_deck_rows_equal_serial(drying_deck(capped_fix(extra)), tolerance);
+  }
+  // the per-atom masses of the serial run, by atom ID
+  std::map<long, double> serial_masses;
+  void expect_deck_rows_equal_serial(const std::string &deck, double tolerance)
+  {
+    command(deck + "run 100000");
     const std::vector<double> distributed = stage_rows(lmp.get());
 
     std::vector<double> serial(NSTAGES * NCOL);
     if (rank() == 0) {
       std::unique_ptr<LAMMPS_NS::LAMMPS> one(make_lammps(MPI_COMM_SELF));
-      run_commands(one.get(), drying_deck(capped_fix(extra)) + "run 100000");
+      run_commands(one.get(), deck + "run 100000");
       serial = stage_rows(one.get());
+      if (one->atom->rmass_flag) serial_masses = gather_by_tag(one.get(), "rmass");
     }
     MPI_Bcast(serial.data(), (int) serial.size(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
     for (int s = 0; s < NSTAGES; s++)
@@ -62,4 +70,17 @@ TEST_F(FixDryingMPI, StageRowsEqualSerial)
 TEST_F(FixDryingMPI, StageRowsWithTheVirialCorrectionEqualSerial)
 {
   expect_rows_equal_serial("ambient 50 virial_correction yes", 1e-6);
+}
+
+// per-cell rates: the rates are reduced by min/max over the ranks (exact), so every atom's mass
+// is the serial one bit for bit, and the rows agree as without rates
+TEST_F(FixDryingMPI, StageRowsAndMassesWithCellRatesEqualSerial)
+{
+  expect_deck_rows_equal_serial(
+      rates_deck(capped_fix("contraction 0.3 stiffening 0.5 cell_rate v_rate")), 1e-6);
+  const auto masses = peratom_by_tag("rmass");
+  if (rank() == 0) {
+    ASSERT_EQ(masses.size(), serial_masses.size());
+    for (const auto &kv : serial_masses) EXPECT_EQ(masses.at(kv.first), kv.second) << kv.first;
+  }
 }
