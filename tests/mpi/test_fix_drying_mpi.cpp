@@ -1,5 +1,6 @@
 // fix plantcell/drying through a capped schedule: the stage rows on this communicator equal
-// those of a serial run (MPI_COMM_SELF) to 1e-6, also with the virial correction.
+// those of a serial run (MPI_COMM_SELF) to 1e-6, also with the virial correction, and with
+// per-cell rates on three cells (where every atom's mass is the serial one bit for bit).
 #include "drying_deck.h"
 #include "plantcell_test.h"
 
@@ -26,19 +27,23 @@ std::vector<double> stage_rows(LAMMPS_NS::LAMMPS *lmp)
 
 class FixDryingMPI : public LammpsTest {
  protected:
-  // deck: the scene with its fluid group and the fix (default: the single cell)
-  void expect_rows_equal_serial(const std::string &extra, double tolerance,
-                                const std::string &deck = "")
+  void expect_rows_equal_serial(const std::string &extra, double tolerance)
   {
-    const std::string input = (deck.empty() ? drying_deck(capped_fix(extra)) : deck) + "run 100000";
-    command(input);
+    expect_deck_rows_equal_serial(drying_deck(capped_fix(extra)), tolerance);
+  }
+  // the per-atom masses of the serial run, by atom ID
+  std::map<long, double> serial_masses;
+  void expect_deck_rows_equal_serial(const std::string &deck, double tolerance)
+  {
+    command(deck + "run 100000");
     const std::vector<double> distributed = stage_rows(lmp.get());
 
     std::vector<double> serial(NSTAGES * NCOL);
     if (rank() == 0) {
       std::unique_ptr<LAMMPS_NS::LAMMPS> one(make_lammps(MPI_COMM_SELF));
-      run_commands(one.get(), input);
+      run_commands(one.get(), deck + "run 100000");
       serial = stage_rows(one.get());
+      if (one->atom->rmass_flag) serial_masses = gather_by_tag(one.get(), "rmass");
     }
     MPI_Bcast(serial.data(), (int) serial.size(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
     for (int s = 0; s < NSTAGES; s++)
@@ -50,8 +55,6 @@ class FixDryingMPI : public LammpsTest {
       }
     // the schedule shrank the cell: the comparison is not one of constants
     EXPECT_LT(serial[3 * NCOL + 2], 0.95);
-    // a cluster's turgid stage: the neighbours' adhesion carries part of the wall tension
-    if (!deck.empty()) EXPECT_GT(std::fabs(serial[NEIGHBOUR_LOAD]), 1e-4);
   }
 };
 
@@ -74,7 +77,22 @@ TEST_F(FixDryingMPI, StageRowsWithTheVirialCorrectionEqualSerial)
 // the pair list of every rank, each rank adding its own atoms' side of a pair with a ghost
 TEST_F(FixDryingMPI, SevenCellRowsWithTheNeighbourLoadEqualSerial)
 {
-  expect_rows_equal_serial("", 1e-6,
-                           scene_deck("cluster", 300.0, drying_setup()) + "group fluid type 1\n" +
-                               capped_fix("max_steps 200") + "\n");
+  expect_deck_rows_equal_serial(scene_deck("cluster", 300.0, drying_setup()) +
+                                    "group fluid type 1\n" + capped_fix("max_steps 200") + "\n",
+                                1e-6);
+  // the turgid stage of a cluster: the neighbours' adhesion carries part of the wall tension
+  EXPECT_GT(std::fabs(evaluate("f_dry[1][" + std::to_string(NEIGHBOUR_LOAD + 1) + "]")), 1e-4);
+}
+
+// per-cell rates: the rates are reduced by min/max over the ranks (exact), so every atom's mass
+// is the serial one bit for bit, and the rows agree as without rates
+TEST_F(FixDryingMPI, StageRowsAndMassesWithCellRatesEqualSerial)
+{
+  expect_deck_rows_equal_serial(
+      rates_deck(capped_fix("contraction 0.3 stiffening 0.5 cell_rate v_rate")), 1e-6);
+  const auto masses = peratom_by_tag("rmass");
+  if (rank() == 0) {
+    ASSERT_EQ(masses.size(), serial_masses.size());
+    for (const auto &kv : serial_masses) EXPECT_EQ(masses.at(kv.first), kv.second) << kv.first;
+  }
 }

@@ -21,15 +21,16 @@ TEST_F(ExtremeDrying, SingleCellToFivePercentMoisture)
           "include " + source + "/examples/drying/in.drying_singlecell");
   auto *fix = lmp->modify->fix[lmp->modify->find_fix("dry")];
   auto row = [&](int stage, int column) { return fix->compute_array(stage, column); };
+  const double solids = evaluate("v_solids");    // the example's calibrated 0.48
   for (int stage = 0; stage < 7; stage++) {
     SCOPED_TRACE("stage " + std::to_string(stage));
     EXPECT_EQ(row(stage, FixPlantCellDrying::LEAKS), 0.0);
     EXPECT_GT(row(stage, FixPlantCellDrying::MIN_DISTANCE), 0.4);    // no clumping
     const double x = row(stage, FixPlantCellDrying::MOISTURE);
-    EXPECT_NEAR(row(stage, FixPlantCellDrying::MASS_RATIO), 0.5 + 0.5 * x, 1e-12);
+    EXPECT_NEAR(row(stage, FixPlantCellDrying::MASS_RATIO), solids + (1.0 - solids) * x, 1e-12);
   }
   EXPECT_DOUBLE_EQ(row(6, FixPlantCellDrying::MOISTURE), 0.05);
   EXPECT_LT(row(6, FixPlantCellDrying::AREA_RATIO), row(4, FixPlantCellDrying::AREA_RATIO));
-  // slack walls wrinkle (measured R/R0 0.786 at x = 0.05; a round ring stays at 1)
+  // slack walls wrinkle (measured R/R0 0.811 at x = 0.05; a round ring stays at 1)
   EXPECT_LT(row(6, FixPlantCellDrying::ROUNDNESS_RATIO), 0.85);
 }
