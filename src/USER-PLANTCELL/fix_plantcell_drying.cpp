@@ -68,6 +68,8 @@ std::string joined(const std::vector<double> &values)
   for (double v : values) s += (s.empty() ? "" : " ") + fmt::format("{}", v);
   return s;
 }
+// calibrated on the seven-cell scene against the seed's Table 2 (doc fix_plantcell_drying)
+constexpr double DEFAULT_SOLIDS = 0.48, DEFAULT_CONTRACTION = 0.16;
 constexpr int RESTART_FORMAT = 2;    // version of the restart record (1: no per-cell rates, 19-column rows)
 enum CommStage { COMM_MASS, COMM_RHO };
 const char *const COLUMN_NAMES[FixPlantCellDrying::NCOLUMNS] = {
@@ -84,10 +86,10 @@ const char *const COLUMN_NAMES[FixPlantCellDrying::NCOLUMNS] = {
 ------------------------------------------------------------------------- */
 
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), schedule({1.0, 0.8, 0.6, 0.4, 0.2}), solids(0.14),
-    thickness_law(ThicknessLaw::PLANE_STRAIN), contraction(0.15), stiffening(0.0),
-    kernel(KernelKind::CUBIC), ke_tol(1e-3), area_tol(1e-4), max_steps(50000), ramp(10),
-    ambient(0.0), virial_correction(0), fp(nullptr), stage(0), x_applied(1.0), ramp_step(0),
+    Fix(lmp, narg, arg), schedule({1.0, 0.8, 0.6, 0.4, 0.2}), solids(DEFAULT_SOLIDS),
+    thickness_law(ThicknessLaw::PLANE_STRAIN), contraction(DEFAULT_CONTRACTION), stiffening(0.0),
+    kernel(KernelKind::CUBIC), kernel_given(false), ambient_given(false), ke_tol(1e-3),
+    area_tol(1e-5), max_steps(50000), ramp(20), ambient(0.0), virial_correction(0), virial_given(false), fp(nullptr), stage(0), x_applied(1.0), ramp_step(0),
     stage_start(-1), have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0),
     ref_roundness(0.0), fresh_mass(0.0), fresh_thickness(0.0), thickness(0.0),
     convergence(1e-3, 1e-4), cell(nullptr), fluid(nullptr), list(nullptr), stopped_run(false),
@@ -145,6 +147,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
       if (stiffening < 0.0)
         error->all(FLERR, "Fix plantcell/drying: wall stiffening {} must be >= 0", stiffening);
     } else if (key == "kernel") {
+      kernel_given = true;
       if (!kernel_from_name(value("kernel"), kernel))
         error->all(FLERR, "Fix plantcell/drying: unknown kernel '{}' (cubic, wendland or lucy)",
                    arg[iarg + 1]);
@@ -167,14 +170,15 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
       ramp = utils::inumeric(FLERR, value("ramp"), false, lmp);
       if (ramp <= 0) error->all(FLERR, "Fix plantcell/drying: ramp {} must be > 0", ramp);
     } else if (key == "ambient") {
+      ambient_given = true;
       ambient = utils::numeric(FLERR, value("ambient"), false, lmp);
       if (ambient < 0.0)
         error->all(FLERR, "Fix plantcell/drying: ambient pressure {} must be >= 0", ambient);
     } else if (key == "virial_correction") {
       const std::string flag = value("virial_correction");
+      virial_given = true;
       if (flag == "yes")
         virial_correction = 1;
-
       else if (flag == "no")
         virial_correction = 0;
       else
@@ -235,10 +239,10 @@ FixPlantCellDrying::~FixPlantCellDrying()
 
 int FixPlantCellDrying::setmask()
 {
-  // PRE_FORCE only for setup_pre_force: the factors of the setup forces (pre_force is empty)
-  const bool rings = ambient > 0.0 || virial_correction;
-  return END_OF_STEP | (ambient > 0.0 ? POST_FORCE : 0) | (rings ? POST_NEIGHBOR : 0) |
-      (virial_correction ? PRE_FORCE : 0);
+  // PRE_FORCE only for setup_pre_force: the factors of the setup forces (pre_force is empty).
+  // The ambient load and the correction default to the pair style's, known at init: the
+  // callbacks are registered always and return at once when a run needs neither
+  return END_OF_STEP | POST_FORCE | POST_NEIGHBOR | PRE_FORCE;
 }
 
 /* ----------------------------------------------------------------------
@@ -254,6 +258,7 @@ void FixPlantCellDrying::setup_post_neighbor()
 void FixPlantCellDrying::post_neighbor()
 {
   ring_links.clear();
+  if (!rings_needed()) return;
   for (int i = 0; i < atom->nlocal; i++) {
     int prev, next;
     if (ring_neighbours(i, prev, next)) ring_links.push_back({i, prev, next});
@@ -268,7 +273,7 @@ void FixPlantCellDrying::post_neighbor()
 
 void FixPlantCellDrying::setup_pre_force(int)
 {
-  if (stage >= (int) schedule.size()) return;
+  if (stage >= (int) schedule.size() || virial_correction != 1) return;
   measure_rings();
   update_gradient_factors(true);
 }
@@ -292,6 +297,13 @@ void FixPlantCellDrying::init()
     error->all(FLERR,
                "Fix plantcell/drying requires pair_style plantcell/sph (also as a hybrid "
                "sub-style)");
+  // defaults that follow the pair style: its kernel for the summation density; with wall rings
+  // (bonds and cell IDs) the EOS background as the pressure outside the rings and the virial
+  // correction, so that the wall carries the gauge turgor (the calibrated drying physics)
+  const bool have_rings = atom->molecular != Atom::ATOMIC && atom->molecule_flag;
+  if (!kernel_given) kernel = fluid->kernel_kind();
+  if (!ambient_given) ambient = have_rings ? fluid->background_pressure() : 0.0;
+  if (!virial_given) virial_correction = have_rings ? 1 : 0;
 
   walls.clear();
   if (auto hybrid = dynamic_cast<BondHybrid *>(force->bond)) {
@@ -606,6 +618,7 @@ void FixPlantCellDrying::update_gradient_factors(bool report)
 
 void FixPlantCellDrying::post_force(int)
 {
+  if (ambient <= 0.0) return;
   const double load = 0.5 * ambient * thickness;
   const double *const *x = atom->x;
   double **f = atom->f;

@@ -62,11 +62,14 @@ class FixPlantCellDrying : public Fix {
   PlantCell::ThicknessLaw thickness_law;
   double contraction, stiffening;       // wall laws (plantcell_drying.h)
   PlantCell::KernelKind kernel;         // of the summation density (the pair style's kernel)
+  bool kernel_given, ambient_given;     // given as keywords, else the pair style's at init
   double ke_tol, area_tol;
   bigint max_steps;                     // step cap per stage
   int ramp;                             // increments of x per stage, one per check
   double ambient;                       // pressure outside the wall rings (= pair background)
   int virial_correction;                // 1: the pair's per-cell gradient normalisation
+  bool virial_given;                    // given as a keyword, else on with wall rings (init)
+  bool rings_needed() const { return ambient > 0.0 || virial_correction; }
   std::string rate_variable;            // atom-style variable of the per-cell rates ("": none)
   FILE *fp;
 

@@ -42,6 +42,8 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   double slab_thickness() const override { return thickness; }
   void set_slab_thickness(double t) override;
   double smoothing_length() const override { return h; }
+  PlantCell::KernelKind kernel_kind() const override { return kernel; }
+  double background_pressure() const override { return p_background; }
   const double *pressure() const override { return atom_pressure; }
   double reference_density(int type) const override { return types[type].rho0; }
   void density_rate(double *rate, double lag) override;

@@ -13,6 +13,7 @@
 #define LMP_PLANTCELL_MODEL_H
 
 #include "lmptype.h"
+#include "plantcell_kernel.h"
 
 #include <vector>
 
@@ -33,6 +34,9 @@ class FluidModel {
   virtual void set_slab_thickness(double thickness) = 0;
   // smoothing length h; every kernel has support 2h
   virtual double smoothing_length() const = 0;
+  // the SPH kernel and the EOS background pressure (pressure units) of the run
+  virtual KernelKind kernel_kind() const = 0;
+  virtual double background_pressure() const = 0;
   // per-atom pressure (pressure units) of the last force evaluation, indexed like atom->x
   virtual const double *pressure() const = 0;
   // reference density rho0 of an atom type (mass/volume)

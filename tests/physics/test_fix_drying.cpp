@@ -216,6 +216,36 @@ TEST_F(FixDrying, IsotropicThicknessFollowsTheArea)
   EXPECT_NEAR(r[1][THICK] / 100.0, std::sqrt(r[1][AREA]), 2e-3);
 }
 
+// the defaults are the calibrated drying physics: solids 0.48, contraction 0.16, ramp 20, area_tol
+// 1e-5, and from the pair style its kernel, its background pressure as the ambient pressure and
+// the virial correction (the scene has wall rings): rows equal the explicit set bit for bit
+TEST_F(FixDrying, DefaultsAreTheCalibratedSetAndFollowThePairStyle)
+{
+  const std::string pair = "kernel wendland background 200";
+  const std::string fix = "fix dry fluid plantcell/drying cell cell schedule 1.0 0.8 every 20 "
+                          "max_steps 600 ke_tol 1e-300";
+  command(drying_deck(fix, pair) + "run 100000");
+  const auto by_default = rows(2);
+  lmp.reset(make_lammps(MPI_COMM_WORLD));
+  command(drying_deck(fix + " solids 0.48 contraction 0.16 ramp 20 area_tol 1e-5 kernel wendland "
+                            "ambient 200 virial_correction yes",
+                      pair) +
+          "run 100000");
+  const auto explicit_set = rows(2);
+  for (int s = 0; s < 2; s++)
+    for (int c = 0; c < NCOL; c++)
+      if (c != WALLTIME) EXPECT_EQ(by_default[s][c], explicit_set[s][c]) << s << " " << c;
+  EXPECT_NEAR(by_default[1][MASS], PlantCell::mass_ratio(0.8, 0.48), 1e-12);
+  // the wall carries the gauge turgor (about 187 kPa), not the absolute 387 kPa
+  EXPECT_LT(by_default[0][TURGOR], 250.0);
+  EXPECT_LT(std::fabs(by_default[0][CONSIST]), 0.05);
+  // ambient 0 when asked: the wall then carries the absolute pressure, the cell swells (257 kPa
+  // after 600 steps, the turgor still falling)
+  lmp.reset(make_lammps(MPI_COMM_WORLD));
+  command(drying_deck(fix + " ambient 0 virial_correction no", pair) + "run 100000");
+  EXPECT_GT(rows(1)[0][TURGOR], by_default[0][TURGOR] + 50.0);
+}
+
 TEST_F(FixDrying, RestartContinuesTheScheduleIdentically)
 {
   expect_restart_continues("");

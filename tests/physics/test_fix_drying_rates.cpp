@@ -22,7 +22,7 @@ constexpr int NCOL = 20;    // FixPlantCellDrying::NCOLUMNS
 enum { STAGE, X, AREA, DIAM, PERIM, ROUND, ELONG, COMPACT, TURGOR, DENSITY, CONSIST, LEAKS,
        DMIN, NEIGH, MASS, THICK, STEPS, CONVERGED, WALLTIME };
 const std::vector<double> SCHEDULE = {1.0, 0.8, 0.5, 0.2};    // capped_fix()
-const double SOLIDS = 0.14;                                     // the fix's default
+const double SOLIDS = 0.48;                                     // the fix's default
 const std::string LAWS = "contraction 0.3 stiffening 0.5 ";
 double rate_of(int cell)    // the deck's variable rate = 0.8 + 0.2 (mol - 1)
 {
@@ -101,7 +101,7 @@ TEST_F(FixDryingRates, EachCellFollowsTheMassLawOfItsOwnMoisture)
     EXPECT_EQ(r[s][LEAKS], 0.0);
   }
   // the law is not the schedule's: the rows would fail against mass_ratio(x)
-  EXPECT_GT(std::fabs(cell_m[3] / cell_m0[3] - PlantCell::mass_ratio(x_last, SOLIDS)), 0.1);
+  EXPECT_GT(std::fabs(cell_m[3] / cell_m0[3] - PlantCell::mass_ratio(x_last, SOLIDS)), 0.05);    // 0.083 with s = 0.48
 
   // each cell's wall carries the contraction and stiffening of its own moisture
   auto wall = dynamic_cast<PlantCell::WallModel *>(lmp->force->bond);
@@ -115,7 +115,7 @@ TEST_F(FixDryingRates, EachCellFollowsTheMassLawOfItsOwnMoisture)
   const auto area = cell_areas();
   EXPECT_GT(area[1], area[2]);
   EXPECT_GT(area[2], area[3]);
-  EXPECT_GT(area[1] / area[3], 1.05);    // measured 1.148 (16148 and 14067 um^2)
+  EXPECT_GT(area[1] / area[3], 1.05);    // measured 1.175 (15819 and 13468 um^2)
 }
 
 TEST_F(FixDryingRates, RateOneEverywhereIsTheScheduleBitForBit)
