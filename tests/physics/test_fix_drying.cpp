@@ -4,6 +4,7 @@
 #include "drying_deck.h"
 #include "plantcell_drying.h"
 #include "plantcell_model.h"
+#include "drying_rows.h"
 #include "plantcell_test.h"
 
 #include "bond.h"
@@ -18,13 +19,8 @@ using namespace PlantCellTest;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-namespace {
-constexpr int NCOL = 20;    // FixPlantCellDrying::NCOLUMNS
-enum { STAGE, X, AREA, DIAM, PERIM, ROUND, ELONG, COMPACT, TURGOR, DENSITY, CONSIST, LEAKS,
-       DMIN, NEIGH, MASS, THICK, STEPS, CONVERGED, WALLTIME, NEIGHBOUR_LOAD };
-}    // namespace
 
-class FixDrying : public LammpsTest {
+class FixDrying : public DryingTest {
  protected:
   // the stage rows of a schedule interrupted in stage 3 (after 1000 steps) and continued from a
   // restart file equal those of the uninterrupted run to 1e-6 (pair_extra: pair_style settings)
@@ -51,14 +47,6 @@ class FixDrying : public LammpsTest {
           EXPECT_NEAR(resumed[s][c], straight[s][c], 1e-6 * std::max(1.0, std::fabs(straight[s][c])))
             << extra << " stage " << s + 1 << " column " << c + 1;
     if (rank() == 0) std::remove(file.c_str());
-  }
-  std::vector<std::vector<double>> rows(int nstages)
-  {
-    std::vector<std::vector<double>> r(nstages, std::vector<double>(NCOL));
-    for (int s = 0; s < nstages; s++)
-      for (int c = 0; c < NCOL; c++)
-        r[s][c] = evaluate("f_dry[" + std::to_string(s + 1) + "][" + std::to_string(c + 1) + "]");
-    return r;
   }
   // total mass of the fluid (type 1) atoms
   double fluid_mass()

@@ -5,6 +5,7 @@
 #include "drying_deck.h"
 #include "plantcell_drying.h"
 #include "plantcell_model.h"
+#include "drying_rows.h"
 #include "plantcell_test.h"
 
 #include "bond.h"
@@ -18,9 +19,6 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 namespace {
-constexpr int NCOL = 20;    // FixPlantCellDrying::NCOLUMNS
-enum { STAGE, X, AREA, DIAM, PERIM, ROUND, ELONG, COMPACT, TURGOR, DENSITY, CONSIST, LEAKS,
-       DMIN, NEIGH, MASS, THICK, STEPS, CONVERGED, WALLTIME };
 const std::vector<double> SCHEDULE = {1.0, 0.8, 0.5, 0.2};    // capped_fix()
 const double SOLIDS = 0.48;                                     // the fix's default
 const std::string LAWS = "contraction 0.3 stiffening 0.5 ";
@@ -30,16 +28,8 @@ double rate_of(int cell)    // the deck's variable rate = 0.8 + 0.2 (mol - 1)
 }
 }    // namespace
 
-class FixDryingRates : public LammpsTest {
+class FixDryingRates : public DryingTest {
  protected:
-  std::vector<std::vector<double>> rows(int nstages)
-  {
-    std::vector<std::vector<double>> r(nstages, std::vector<double>(NCOL));
-    for (int s = 0; s < nstages; s++)
-      for (int c = 0; c < NCOL; c++)
-        r[s][c] = evaluate("f_dry[" + std::to_string(s + 1) + "][" + std::to_string(c + 1) + "]");
-    return r;
-  }
   // fluid (type 1) mass of cells 1-3, summed in atom-ID order
   std::vector<double> cell_masses()
   {
