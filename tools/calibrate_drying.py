@@ -19,26 +19,32 @@ sqrt(4A/pi), so D/D0 = sqrt(A/A0); the seed's D (a Feret diameter) equals sqrt(A
 x = 0.4 but not at 0.2 (0.8301 against sqrt(0.6091) = 0.7805), so both are within 5 % there only
 for A/A0 in [0.622, 0.640].
 
-Results (14 Dec 2026, with fix plantcell/integrate and fix plantcell/drying virial_correction yes;
-how the example defaults were found; tables in doc/src/fix_plantcell_drying.rst "Calibration"
-and doc/src/Validation_plantcell.rst):
-  singlecell  --var solids 0.48 0.50 --var contraction 0.16 0.17: rms (A, P, R) 2.80, 2.80, 2.60,
-              2.81 %; the chosen s 0.50, c 0.16 (unchanged) at 2.60 % (largest error 4.4 %,
-              A/A0 at 0.6)
-  sevencell   defaults of the first calibration (s 0.52, c 0.16): 6.45 %; --var solids 0.50
-              0.52 --var contraction 0.17 0.18: 5.04, 6.67, 6.86 %; --var solids 0.49
-              --var contraction 0.17 0.175: 4.67, 4.93 %: chosen s 0.49, c 0.17 (largest error
-              4.67 %, D/D0 at 0.2); --var gamma 1500 1000 (s 0.50, c 0.17): 4.85, 4.76 %
-  unitcell    --var solids 0.50 0.51 --var contraction 0.16 0.17: 2.57, 4.12, 3.49, 4.96 %;
-              --var solids 0.50 --var contraction 0.15 0.16 --var t_bend 3.0 4.0: 0.95, 1.18,
-              2.34, 2.57 %: chosen s 0.50, c 0.15, t_bend 3 um (largest error 0.95 %, R/R0 at 0.4)
-These grids ran at dt = 0.002 us with the built-in turgor 187 kPa. The examples now run at 0.95 x
-the revised wall-spring limit (dt 0.0055 us, unit cell 0.007 us, stages 16 us) with the built-in
-turgor calibrated to relax to 187 kPa (P_target 199.3, 198.6, 208.8 kPa); with the laws kept the
-largest errors are: singlecell 4.36 % (A/A0 at 0.6), sevencell 4.64 % (D/D0 at 0.2), unitcell
-1.74 % (R/R0 at 0.4).
-First calibration (fix sph, no virial correction): singlecell s 0.50, c 0.16 (rms 2.7 %);
-sevencell s 0.52, c 0.16 (4.64 %; adhesion 0 and 2e6 fJ: 4.66, 4.64 %); unitcell s 0.53,
+Results (14 Dec 2026, with fix plantcell/integrate, fix plantcell/drying virial_correction yes and
+pair_style plantcell/sph wall_pressure mirror, the default; the example defaults come from these
+grids; tables in doc/src/fix_plantcell_drying.rst "Calibration" and
+doc/src/Validation_plantcell.rst). Largest error of each grid point, in the order of the grid
+(the last --var varies fastest); every run at dt 0.0055 us (unit cell 0.007 us), stages of 16 us
+(single cell 40 us), the built-in turgor of the inputs (relaxes to 187 kPa):
+  sevencell   --var solids 0.47 0.49 --var contraction 0.17 0.18: 4.94, 6.45, 6.61, 8.14 %;
+              --var solids 0.46 0.48 --var contraction 0.16 0.165: 5.02, 5.04, 4.32, 5.02 %;
+              --var solids 0.475 0.485 --var contraction 0.155 0.16: 4.29, 4.31, 4.94, 4.89 %:
+              chosen s 0.48, c 0.16 (largest error 4.32 %, A/A0 at 0.2; s 0.475, c 0.155 is
+              0.03 % better); --var adhesion 0.0 2.0e6: 4.38, 4.32 %
+  unitcell    --var solids 0.48 0.50 --var contraction 0.14 0.15: 1.33, 1.39, 1.41, 2.90 %;
+              --var solids 0.48 0.49 --var contraction 0.135 0.145: 2.08, 1.36, 0.95, 1.32 %;
+              --var solids 0.48 --var contraction 0.14 --var t_bend 2.5 3.5: 1.34, 1.32 %:
+              chosen s 0.49, c 0.135, t_bend 3 um (largest error 0.95 %, R/R0 at 0.2)
+  singlecell  --var solids 0.48 0.50 --var contraction 0.15 0.16: 4.33, 4.36, 6.60, 6.51 %:
+              chosen s 0.48, c 0.16, the seven-cell laws (largest error of A, P, R 4.36 %,
+              A/A0 at 0.6; rms 2.65 %)
+Earlier calibrations, with the wall particles' own pressure (wall_pressure own): at dt 0.002 us
+and the built-in turgor 187 kPa, singlecell s 0.50, c 0.16 (--var solids 0.48 0.50 --var
+contraction 0.16 0.17: rms 2.80, 2.80, 2.60, 2.81 %); sevencell s 0.49, c 0.17 (4.67 %; from
+s 0.52, c 0.16 at 6.45 % and the grid --var solids 0.50 0.52 --var contraction 0.17 0.18: 5.04,
+6.67, 6.86, 8.41 %; --var gamma 1500 1000 at s 0.50, c 0.17: 4.85, 4.76 %); unitcell s 0.50,
+c 0.15, t_bend 3 um (0.95 %); with those laws at the final time step and turgor: 4.36, 4.64,
+1.74 %. First calibration (fix sph, no virial correction): singlecell s 0.50, c 0.16 (rms
+2.7 %); sevencell s 0.52, c 0.16 (4.64 %; adhesion 0 and 2e6 fJ: 4.66, 4.64 %); unitcell s 0.53,
 c 0.15, t_bend 4 um (1.51 %).
 
 Usage: tools/calibrate_drying.py [--scene sevencell] [--var NAME V1 V2 ...]... [--max-steps N]
