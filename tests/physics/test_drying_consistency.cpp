@@ -49,17 +49,17 @@ class DryingConsistency : public LammpsTest {
 TEST_F(DryingConsistency, WithoutTheCorrectionTheBackgroundDoublesTheShortfall)
 {
   const double c = consistency(200.0, false);
-  EXPECT_LT(c, -0.07);    // -10.3 % measured
+  EXPECT_LT(c, -0.07);    // -10.5 % measured
   EXPECT_GT(c, -0.12);
 }
 
 TEST_F(DryingConsistency, WithTheCorrectionTheWallCarriesTheTurgor)
 {
-  EXPECT_LT(std::fabs(consistency(200.0, true)), 0.01);    // 0.7 % measured
+  EXPECT_LT(std::fabs(consistency(200.0, true)), 0.01);    // +0.38 % measured
 }
 
 TEST_F(DryingConsistency, WithTheCorrectionWithoutBackground)
 {
-  EXPECT_LT(std::fabs(consistency(0.0, true)), 0.01);    // 0.4 % measured
+  EXPECT_LT(std::fabs(consistency(0.0, true)), 0.01);    // +0.18 % measured
 }
 
