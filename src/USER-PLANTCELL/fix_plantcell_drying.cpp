@@ -70,11 +70,12 @@ std::string joined(const std::vector<double> &values)
 }
 // calibrated on the seven-cell scene against the seed's Table 2 (doc fix_plantcell_drying)
 constexpr double DEFAULT_SOLIDS = 0.48, DEFAULT_CONTRACTION = 0.16;
-constexpr int RESTART_FORMAT = 2;    // version of the restart record (1: no per-cell rates, 19-column rows)
+// version of the restart record (1: no per-cell rates, 19-column rows)
+constexpr int RESTART_FORMAT = 2;
 enum CommStage { COMM_MASS, COMM_RHO };
 const char *const COLUMN_NAMES[FixPlantCellDrying::NCOLUMNS] = {
-    "stage",       "x",         "A/A0",    "D/D0",        "P/P0",    "R/R0",         "elongation",
-    "compactness", "turgor",    "density", "consistency", "leaks",   "dmin/spacing", "neigh_max",
+    "stage",       "x",         "A/A0",    "D/D0",        "P/P0",     "R/R0",          "elongation",
+    "compactness", "turgor",    "density", "consistency", "leaks",    "dmin/spacing",  "neigh_max",
     "mass/m0",     "thickness", "steps",   "converged",   "walltime", "neighbour_load"};
 }    // namespace
 
@@ -89,11 +90,12 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), schedule({1.0, 0.8, 0.6, 0.4, 0.2}), solids(DEFAULT_SOLIDS),
     thickness_law(ThicknessLaw::PLANE_STRAIN), contraction(DEFAULT_CONTRACTION), stiffening(0.0),
     kernel(KernelKind::CUBIC), kernel_given(false), ambient_given(false), ke_tol(1e-3),
-    area_tol(1e-5), max_steps(50000), ramp(20), ambient(0.0), virial_correction(0), virial_given(false), fp(nullptr), stage(0), x_applied(1.0), ramp_step(0),
-    stage_start(-1), have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0),
-    ref_roundness(0.0), fresh_mass(0.0), fresh_thickness(0.0), thickness(0.0),
-    convergence(1e-3, 1e-4), cell(nullptr), fluid(nullptr), list(nullptr), stopped_run(false),
-    rates_evaluated(false), stage_wall_start(0.0), comm_stage(COMM_MASS)
+    area_tol(1e-5), max_steps(50000), ramp(20), ambient(0.0), virial_correction(0),
+    virial_given(false), fp(nullptr), stage(0), x_applied(1.0), ramp_step(0), stage_start(-1),
+    have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0), ref_roundness(0.0),
+    fresh_mass(0.0), fresh_thickness(0.0), thickness(0.0), convergence(1e-3, 1e-4), cell(nullptr),
+    fluid(nullptr), list(nullptr), stopped_run(false), rates_evaluated(false),
+    stage_wall_start(0.0), comm_stage(COMM_MASS)
 {
   if (narg < 5 || strcmp(arg[3], "cell") != 0)
     error->all(FLERR,
@@ -730,7 +732,8 @@ void FixPlantCellDrying::finish_stage(bool converged)
   row[WALL_TIME] = MPI_Wtime() - stage_wall_start;
   // the share of the wall tension that the neighbouring cells' adhesion carries: the static
   // balance of a cell in a cluster is consistency = neighbour_load, of a lone cell 0
-  row[NEIGHBOUR_LOAD] = force_theory != 0.0 ? neighbour_tension() / force_theory + 0.0 : 0.0;    // no -0
+  // (+ 0.0: no -0 in the rows when the load is 0 and the turgor negative)
+  row[NEIGHBOUR_LOAD] = force_theory != 0.0 ? neighbour_tension() / force_theory + 0.0 : 0.0;
   rows.insert(rows.end(), row, row + NCOLUMNS);
   write_row(row);
 

@@ -59,10 +59,11 @@ constexpr double GUARD_LO = 0.25, GUARD_HI = 2.0, GUARD_SPEED_AUTO = 0.0;
 
 PairPlantCellSPH::PairPlantCellSPH(LAMMPS *lmp) :
     Pair(lmp), h(0.0), kernel(KernelKind::CUBIC), thickness(100.0), eos_kind(EOSKind::LINEAR),
-    gamma(7.0), p_background(0.0), dt_check(1), wall_mirror(1), guard(1), guard_lo(GUARD_LO), guard_hi(GUARD_HI),
-    guard_speed(GUARD_SPEED_AUTO), any_artvisc(false), any_law(false), inv_thickness(1.0),
-    info_printed(false), printed_dt(-1.0), guard_speed_sq(0.0), nmax(0), atom_pressure(nullptr),
-    p_over_rho2(nullptr), inv_rho(nullptr), external_list(nullptr), ntypes_p1(0)
+    gamma(7.0), p_background(0.0), dt_check(1), wall_mirror(1), guard(1), guard_lo(GUARD_LO),
+    guard_hi(GUARD_HI), guard_speed(GUARD_SPEED_AUTO), any_artvisc(false), any_law(false),
+    inv_thickness(1.0), info_printed(false), printed_dt(-1.0), guard_speed_sq(0.0), nmax(0),
+    atom_pressure(nullptr), p_over_rho2(nullptr), inv_rho(nullptr), external_list(nullptr),
+    ntypes_p1(0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -942,8 +943,12 @@ void PairPlantCellSPH::virial_volumes(std::vector<double> &per_molecule)
   const tagint *mol = atom->molecule;
   const int nlocal = atom->nlocal;
   const int ntp1 = atom->ntypes + 1;
-  auto mass_of = [&](int k) { return rmass ? rmass[k] : mass[type[k]]; };
-  auto volume = [&](int k) { return mass_of(k) * inv_thickness / rho[k]; };
+  auto mass_of = [&](int k) {
+    return rmass ? rmass[k] : mass[type[k]];
+  };
+  auto volume = [&](int k) {
+    return mass_of(k) * inv_thickness / rho[k];
+  };
   with_kernel(kernel, h, domain->dimension, [&](const auto &w) {
     for (int ii = 0; ii < l->inum; ii++) {
       const int i = l->ilist[ii];
@@ -964,7 +969,8 @@ void PairPlantCellSPH::virial_volumes(std::vector<double> &per_molecule)
         const double v = pw[0] == pw[1]
             ? pair_virial_volume(vi, volume(j), r, w.dwdr(r))
             : pair_virial_volume(mass_of(i) * inv_thickness, mass_of(j) * inv_thickness, r,
-                                 w.dwdr(r)) / (pw[0] > 0.0 ? rho[i] * rho[i] : rho[j] * rho[j]);
+                                 w.dwdr(r)) /
+                (pw[0] > 0.0 ? rho[i] * rho[i] : rho[j] * rho[j]);
         sum += (force->newton_pair || j < nlocal) ? v : 0.5 * v;
       }
       local[moli] += sum;
