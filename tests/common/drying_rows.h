@@ -15,8 +15,8 @@ namespace PlantCellTest {
 enum DryingColumn { STAGE, X, AREA, DIAM, PERIM, ROUND, ELONG, COMPACT, TURGOR, DENSITY, CONSIST,
                     LEAKS, DMIN, NEIGH, MASS, THICK, STEPS, CONVERGED, WALLTIME, NEIGHBOUR_LOAD,
                     NCOL };
-static_assert(NCOL == LAMMPS_NS::FixPlantCellDrying::NCOLUMNS &&
-                  NEIGHBOUR_LOAD == LAMMPS_NS::FixPlantCellDrying::NEIGHBOUR_LOAD,
+static_assert((int) NCOL == (int) LAMMPS_NS::FixPlantCellDrying::NCOLUMNS &&
+                  (int) NEIGHBOUR_LOAD == (int) LAMMPS_NS::FixPlantCellDrying::NEIGHBOUR_LOAD,
               "the test's column names follow fix plantcell/drying's columns");
 
 class DryingTest : public LammpsTest {
