@@ -25,6 +25,11 @@
    atom-style variable on the group's atoms at the first setup: the cell follows its own moisture
    x_c = 1 - r_c (1 - x) through the same laws (per-atom masses; per-cell wall factors through
    PlantCell::WallModel), x being the schedule's (ramped) moisture.
+   Defaults: the laws calibrated on the seven-cell scene against the seed's Table 2 (s 0.48,
+   c 0.16); for a scene with wall rings the ambient pressure is the pair style's background and
+   the virial correction is on. Each stage row also holds the neighbour load: the share of the
+   wall tension that other cells' forces (adhesion) carry, from their virial about each cell's
+   centroid (a cell in a cluster balances at consistency = neighbour load).
 ------------------------------------------------------------------------- */
 
 #include "fix_plantcell_drying.h"
