@@ -280,7 +280,7 @@ void FixPlantCellDrying::post_neighbor()
 
 void FixPlantCellDrying::setup_pre_force(int)
 {
-  if (stage >= (int) schedule.size() || virial_correction != 1) return;
+  if (stage >= (int) schedule.size() || !virial_correction) return;
   measure_rings();
   update_gradient_factors(true);
 }
@@ -374,7 +374,7 @@ void FixPlantCellDrying::init()
                "Fix plantcell/drying: ambient pressure {} needs the wall rings' bonds "
                "(a molecular atom style)",
                ambient);
-  if (virial_correction && !(atom->molecular && atom->molecule_flag))
+  if (virial_correction && !have_rings)
     error->all(FLERR,
                "Fix plantcell/drying: virial_correction needs the wall rings' bonds and "
                "molecule IDs (cells)");

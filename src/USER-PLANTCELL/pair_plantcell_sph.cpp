@@ -943,18 +943,14 @@ void PairPlantCellSPH::virial_volumes(std::vector<double> &per_molecule)
   const tagint *mol = atom->molecule;
   const int nlocal = atom->nlocal;
   const int ntp1 = atom->ntypes + 1;
-  auto mass_of = [&](int k) {
-    return rmass ? rmass[k] : mass[type[k]];
-  };
-  auto volume = [&](int k) {
-    return mass_of(k) * inv_thickness / rho[k];
+  auto slab_mass = [&](int k) {
+    return (rmass ? rmass[k] : mass[type[k]]) * inv_thickness;
   };
   with_kernel(kernel, h, domain->dimension, [&](const auto &w) {
     for (int ii = 0; ii < l->inum; ii++) {
       const int i = l->ilist[ii];
       const tagint moli = mol ? mol[i] : 0;
       if (moli >= (tagint) local.size() || types[type[i]].role == NO_ROLE) continue;
-      const double vi = volume(i);
       const unsigned char *same_row = &terms_same[type[i] * ntp1];
       double sum = 0.0;
       for (int jj = 0; jj < l->numneigh[i]; jj++) {
@@ -964,13 +960,13 @@ void PairPlantCellSPH::virial_volumes(std::vector<double> &per_molecule)
         const double rsq = dx * dx + dy * dy + dz * dz;
         if (rsq >= w.cutoff_sq) continue;
         const double r = std::sqrt(rsq);
-        // a mirrored fluid-wall pair: the wall particle's volume at its fluid partner's density
+        // V = m/(rho T), each at its own density; in a mirrored fluid-wall pair both at the
+        // fluid's (the side with the larger weight)
         const double *pw = &side_weights[2 * (type[i] * ntp1 + type[j])];
-        const double v = pw[0] == pw[1]
-            ? pair_virial_volume(vi, volume(j), r, w.dwdr(r))
-            : pair_virial_volume(mass_of(i) * inv_thickness, mass_of(j) * inv_thickness, r,
-                                 w.dwdr(r)) /
-                (pw[0] > 0.0 ? rho[i] * rho[i] : rho[j] * rho[j]);
+        const double rho_i = pw[1] > pw[0] ? rho[j] : rho[i];
+        const double rho_j = pw[0] > pw[1] ? rho[i] : rho[j];
+        const double v =
+            pair_virial_volume(slab_mass(i) / rho_i, slab_mass(j) / rho_j, r, w.dwdr(r));
         sum += (force->newton_pair || j < nlocal) ? v : 0.5 * v;
       }
       local[moli] += sum;
