@@ -64,6 +64,31 @@ class PairSPH : public LammpsTest {
   double fx(int tag) { return peratom_by_tag("f", 0).at(tag); }
   double fy(int tag) { return peratom_by_tag("f", 1).at(tag); }
   double drho(int tag) { return peratom_by_tag("drho").at(tag); }
+  // hand values of the SPH pair of atoms 1 and 2 (both K_BULK, rho0 = 1, mass MASS, viscosity 1)
+  // at r12 = (-4, -1), v12 = (0.3, -0.2), after a run 0: w1, w2 weigh their P/rho^2 in the
+  // pressure term and their partner's mass in their continuity sums (1 1; a mirrored fluid-wall
+  // pair 2 0)
+  //   F_1 = -(1/T) m^2 (w1 P1/rho1^2 + w2 P2/rho2^2) gradW + (1/T) m^2 2 mu/(rho1 rho2) dW/dr/r v12
+  //   drho_1 = w1 (1/T) m v12 . gradW, drho_2 = w2 (1/T) m v12 . gradW
+  void expect_sph_pair(int dim, double rho1, double rho2, double w1, double w2)
+  {
+    const double inv_t = dim == 2 ? 1.0 / T_SLAB : 1.0;
+    const double dx = -4.0, dy = -1.0, r = std::sqrt(17.0);
+    const double g = cubic_dwdr(r, H, dim) / r;
+    const double p1 = K_BULK * (rho1 - 1.0), p2 = K_BULK * (rho2 - 1.0);
+    const double dvx = 0.3, dvy = -0.2;
+    const double pterm = w1 * p1 / (rho1 * rho1) + w2 * p2 / (rho2 * rho2);
+    const double fpress = -inv_t * MASS * MASS * pterm * g;
+    const double fvisc = inv_t * MASS * MASS * 2.0 * 1.0 / (rho1 * rho2) * g;
+    const double ex = fpress * dx + fvisc * dvx, ey = fpress * dy + fvisc * dvy;
+    EXPECT_NEAR(fx(1), ex, 1e-12 * std::fabs(ex));
+    EXPECT_NEAR(fy(1), ey, 1e-12 * std::fabs(ex));
+    EXPECT_NEAR(fx(2), -ex, 1e-12 * std::fabs(ex));
+    EXPECT_NEAR(fy(2), -ey, 1e-12 * std::fabs(ex));
+    const double ed = inv_t * MASS * (dvx * dx + dvy * dy) * g;
+    EXPECT_NEAR(drho(1), w1 * ed, 1e-12 * std::fabs(ed));
+    EXPECT_NEAR(drho(2), w2 * ed, 1e-12 * std::fabs(ed));
+  }
 };
 
 TEST_F(PairSPH, TwoFluidParticlesPressureViscosityContinuity)
@@ -75,23 +100,7 @@ TEST_F(PairSPH, TwoFluidParticlesPressureViscosityContinuity)
     const double rho1 = 1.01, rho2 = 1.005;
     command(atom(1, 1, 0.0, 0.0, rho1, 0.3, 0.0) + atom(1, 1, 4.0, 1.0, rho2, 0.0, 0.2));
     command("run 0 post no");
-    // hand values: F_1 = -(1/T) m^2 (P1/rho1^2 + P2/rho2^2) gradW + (1/T) m^2 2 mu/(rho1 rho2) dW/dr/r v12
-    const double inv_t = dim == 2 ? 1.0 / T_SLAB : 1.0;
-    const double dx = -4.0, dy = -1.0, r = std::sqrt(17.0);
-    const double g = cubic_dwdr(r, H, dim) / r;
-    const double p1 = K_BULK * (rho1 - 1.0), p2 = K_BULK * (rho2 - 1.0);
-    const double dvx = 0.3, dvy = -0.2;
-    const double fpress = -inv_t * MASS * MASS * (p1 / (rho1 * rho1) + p2 / (rho2 * rho2)) * g;
-    const double fvisc = inv_t * MASS * MASS * 2.0 * 1.0 / (rho1 * rho2) * g;
-    const double ex = fpress * dx + fvisc * dvx, ey = fpress * dy + fvisc * dvy;
-    EXPECT_NEAR(fx(1), ex, 1e-12 * std::fabs(ex));
-    EXPECT_NEAR(fy(1), ey, 1e-12 * std::fabs(ex));
-    EXPECT_NEAR(fx(2), -ex, 1e-12 * std::fabs(ex));
-    EXPECT_NEAR(fy(2), -ey, 1e-12 * std::fabs(ex));
-    // continuity: drho_1 = (1/T) m v12 . gradW
-    const double ed = inv_t * MASS * (dvx * dx + dvy * dy) * g;
-    EXPECT_NEAR(drho(1), ed, 1e-12 * std::fabs(ed));
-    EXPECT_NEAR(drho(2), ed, 1e-12 * std::fabs(ed));
+    expect_sph_pair(dim, rho1, rho2, 1.0, 1.0);
     // pe: elastic energy m e(rho), e = K/rho0 ln(rho/rho0) + K (1/rho - 1/rho0)
     auto e = [](double rho) {
       return K_BULK * std::log(rho) + K_BULK * (1.0 / rho - 1.0);
@@ -113,23 +122,10 @@ TEST_F(PairSPH, FluidWallPairMirroredOrOwnPressure)
     const double rho_f = 1.01, rho_w = 1.004;
     command(atom(1, 1, 0.0, 0.0, rho_f, 0.3, 0.0) + atom(2, 1, 4.0, 1.0, rho_w, 0.0, 0.2));
     command("run 0 post no");
-    const double inv_t = 1.0 / T_SLAB, dx = -4.0, dy = -1.0, r = std::sqrt(17.0);
-    const double g = cubic_dwdr(r, H, 2) / r;
-    const double pf = K_BULK * (rho_f - 1.0) / (rho_f * rho_f);
-    const double pw = K_BULK * (rho_w - 1.0) / (rho_w * rho_w);
-    const bool mirror = mode == "mirror";
-    const double pterm = mirror ? 2.0 * pf : pf + pw;
-    const double dvx = 0.3, dvy = -0.2;
-    const double fpress = -inv_t * MASS * MASS * pterm * g;
-    const double fvisc = inv_t * MASS * MASS * 2.0 * 1.0 / (rho_f * rho_w) * g;
-    const double ex = fpress * dx + fvisc * dvx, ey = fpress * dy + fvisc * dvy;
-    EXPECT_NEAR(fx(1), ex, 1e-12 * std::fabs(ex));
-    EXPECT_NEAR(fy(1), ey, 1e-12 * std::fabs(ex));
-    EXPECT_NEAR(fx(2), -ex, 1e-12 * std::fabs(ex));
-    EXPECT_NEAR(fy(2), -ey, 1e-12 * std::fabs(ex));
-    const double ed = inv_t * MASS * (dvx * dx + dvy * dy) * g;
-    EXPECT_NEAR(drho(1), (mirror ? 2.0 : 1.0) * ed, 1e-12 * std::fabs(ed));
-    EXPECT_NEAR(drho(2), mirror ? 0.0 : ed, 1e-12 * std::fabs(ed));
+    if (mode == "mirror")
+      expect_sph_pair(2, rho_f, rho_w, 2.0, 0.0);
+    else
+      expect_sph_pair(2, rho_f, rho_w, 1.0, 1.0);
   }
 }
 
