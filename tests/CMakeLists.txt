@@ -31,23 +31,29 @@ set(PLANTCELL_MPIRUN ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -
 # the mpi programs that also run on 3 ranks (an odd split of the cells; label mpi3)
 set(PLANTCELL_NP3_TESTS test_pair_plantcell_sph_mpi test_fix_drying_mpi test_forces_step0_mpi)
 
+# every test runs in a folder of its own: a program that runs as several tests at once (serial and
+# on 2 or 3 ranks, plain and under valgrind) writes its restart and data files under one name
+function(plantcell_add_test name)
+  string(REPLACE ":" "_" folder ${name})
+  set(folder ${CMAKE_CURRENT_BINARY_DIR}/run/${folder})
+  file(MAKE_DIRECTORY ${folder})
+  add_test(NAME ${name} COMMAND ${ARGN} WORKING_DIRECTORY ${folder})
+endfunction()
+
 foreach(label unit physics mpi slow)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/test_*.cpp)
   foreach(src ${_tests})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE plantcell_testlib)
-    add_test(NAME ${label}:${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    plantcell_add_test(${label}:${name} $<TARGET_FILE:${name}>)
     set_tests_properties(${label}:${name} PROPERTIES LABELS ${label})
     if(label STREQUAL "mpi")
-      add_test(NAME mpi:${name}:np2 COMMAND ${PLANTCELL_MPIRUN} $<TARGET_FILE:${name}>
-               WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      plantcell_add_test(mpi:${name}:np2 ${PLANTCELL_MPIRUN} $<TARGET_FILE:${name}>)
       set_tests_properties(mpi:${name}:np2 PROPERTIES LABELS mpi PROCESSORS 2)
       if(name IN_LIST PLANTCELL_NP3_TESTS)
-        add_test(NAME mpi:${name}:np3
-                 COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 3
-                         $<TARGET_FILE:${name}>
-                 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+        plantcell_add_test(mpi:${name}:np3 ${MPIEXEC_EXECUTABLE} --allow-run-as-root
+                           --oversubscribe -np 3 $<TARGET_FILE:${name}>)
         set_tests_properties(mpi:${name}:np3 PROPERTIES LABELS "mpi;mpi3" PROCESSORS 3)
       endif()
     endif()
@@ -86,11 +92,9 @@ endforeach()
 find_program(VALGRIND_EXECUTABLE valgrind)
 if(VALGRIND_EXECUTABLE)
   foreach(name test_fn_pair test_scene_cell test_fix_drying test_wall test_fn_lists)
-    add_test(NAME slow:valgrind:${name}
-             COMMAND ${VALGRIND_EXECUTABLE} --error-exitcode=9 --leak-check=full
-                     --show-leak-kinds=definite --errors-for-leak-kinds=definite
-                     --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/valgrind.supp $<TARGET_FILE:${name}>
-             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    plantcell_add_test(slow:valgrind:${name} ${VALGRIND_EXECUTABLE} --error-exitcode=9
+                       --leak-check=full --show-leak-kinds=definite --errors-for-leak-kinds=definite
+                       --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/valgrind.supp $<TARGET_FILE:${name}>)
     set_tests_properties(slow:valgrind:${name} PROPERTIES LABELS slow)
   endforeach()
 else()
