@@ -21,6 +21,7 @@
 #include "memory.h"
 #include "neighbor.h"
 #include "plantcell_compat.h"
+#include "plantcell_model.h"
 #include "plantcell_reference.h"
 #include "plantcell_wall.h"
 
@@ -38,7 +39,7 @@ static const char *const COEFF_SYNTAX =
 /* ---------------------------------------------------------------------- */
 
 AnglePlantCellBend::AnglePlantCellBend(LAMMPS *lmp) :
-    Angle(lmp), k_direct(nullptr), modulus(nullptr), thickness(nullptr), depth(nullptr),
+    Angle(lmp), k_direct(nullptr), modulus(nullptr), thickness(nullptr), depth(nullptr), fluid(nullptr), depth_used(0.0),
     modulus_moment(nullptr), theta0(nullptr), reference_ready(false)
 {
   writedata = 1;
@@ -120,7 +121,7 @@ void AnglePlantCellBend::coeff(int narg, char **arg)
     modulus[i] = e_one;
     thickness[i] = t_one;
     depth[i] = depth_one;
-    modulus_moment[i] = e_one > 0.0 ? bending_stiffness(e_one, t_one, depth_one, 1.0) : 0.0;
+    modulus_moment[i] = e_one > 0.0 && depth_one > 0.0 ? bending_stiffness(e_one, t_one, depth_one, 1.0) : 0.0;
     theta0[i] = theta_one;
     setflag[i] = 1;
   }
@@ -136,6 +137,8 @@ void AnglePlantCellBend::init_style()
                "(e.g. atom_style hybrid angle sph), not a molecule template");
   if (domain->dimension != 2)
     error->all(FLERR, "Angle plantcell/bend: the signed bending angle needs dimension 2");
+  fluid = find_fluid_model(lmp);
+  refresh_stiffness(true);
   store->attach();
   reference_ready = false;
 }
@@ -221,6 +224,7 @@ void AnglePlantCellBend::reference(int type, int owner, const tagint *keys, doub
 void AnglePlantCellBend::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  refresh_stiffness(false);
   ensure_reference();
 
   double **x = atom->x;
@@ -325,6 +329,22 @@ double AnglePlantCellBend::timestep_limit()
   return dt_all;
 }
 
+/* ----------------------------------------------------------------------
+   the stiffness of the modulus laws at the slab thickness T of now: the fluid model's (which
+   owns T and may change it while drying) or the given one; `check`: compare given values with
+   the model's (init)
+------------------------------------------------------------------------- */
+
+void AnglePlantCellBend::refresh_stiffness(bool check)
+{
+  if (!check && (!fluid || fluid->slab_thickness() == depth_used)) return;
+  for (int i = 1; i <= atom->nangletypes; i++)
+    if (setflag[i] && modulus[i] > 0.0)
+      modulus_moment[i] = bending_stiffness(modulus[i], thickness[i],
+                          wall_law_depth(lmp, "Angle plantcell/bend", i, depth[i], fluid), 1.0);
+  depth_used = fluid ? fluid->slab_thickness() : 0.0;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void AnglePlantCellBend::write_restart(FILE *fp)
@@ -343,8 +363,9 @@ void AnglePlantCellBend::read_restart(FILE *fp)
     MPI_Bcast(&a[1], n, MPI_DOUBLE, 0, world);
   }
   for (int i = 1; i <= n; i++) {
-    modulus_moment[i] =
-        modulus[i] > 0.0 ? bending_stiffness(modulus[i], thickness[i], depth[i], 1.0) : 0.0;
+    modulus_moment[i] = modulus[i] > 0.0 && depth[i] > 0.0
+        ? bending_stiffness(modulus[i], thickness[i], depth[i], 1.0)
+        : 0.0;
     setflag[i] = 1;
   }
 }
@@ -356,7 +377,8 @@ void AnglePlantCellBend::write_data(FILE *fp)
   for (int i = 1; i <= atom->nangletypes; i++) {
     std::string line = std::to_string(i);
     if (modulus[i] > 0.0)
-      line += fmt::format(" modulus {} {} {}", modulus[i], thickness[i], depth[i]);
+      line += fmt::format(" modulus {} {} {}", modulus[i], thickness[i],
+                          depth[i] > 0.0 ? depth[i] : fluid->given_thickness());
     else
       line += fmt::format(" k_b {}", k_direct[i]);
     if (theta0[i] >= 0.0)

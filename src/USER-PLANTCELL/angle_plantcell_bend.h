@@ -41,13 +41,16 @@ class AnglePlantCellBend : public Angle, public PlantCell::BendingModel {
   double *k_direct;          // k_b given directly (energy/radian^2)
   double *modulus;           // E_w (pressure), 0 with `k_b`
   double *thickness;         // wall thickness t (distance)
-  double *depth;             // out-of-plane thickness T (distance)
+  double *depth;             // out-of-plane thickness T as given (distance), 0: the fluid model's
+  PlantCell::FluidModel *fluid;    // owner of T, or nullptr
+  double depth_used;               // the model's T that the stiffnesses were computed with
   double *modulus_moment;    // E_w I = E_w T t^3 / 12 (energy distance)
   double *theta0;            // rest angle (radians) given; negative: from the initial shape
   bool reference_ready;
   PlantCell::ReferenceStore *store;    // initial angle and mean segment length of every angle
 
   void allocate();
+  void refresh_stiffness(bool check);
   void ensure_reference();
   // rest angle and stiffness of an angle (atoms a, k, b); owner: a local atom storing it
   void reference(int type, int owner, const tagint *keys, double &theta_ref, double &k_ref) const;

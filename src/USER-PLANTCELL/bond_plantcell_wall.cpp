@@ -23,6 +23,7 @@
 #include "memory.h"
 #include "neighbor.h"
 #include "plantcell_compat.h"
+#include "plantcell_model.h"
 #include "plantcell_reference.h"
 #include "plantcell_wall.h"
 
@@ -41,7 +42,7 @@ static const char *const COEFF_SYNTAX =
 /* ---------------------------------------------------------------------- */
 
 BondPlantCellWall::BondPlantCellWall(LAMMPS *lmp) :
-    Bond(lmp), k_direct(nullptr), modulus(nullptr), thickness(nullptr), depth(nullptr),
+    Bond(lmp), k_direct(nullptr), modulus(nullptr), thickness(nullptr), depth(nullptr), fluid(nullptr), depth_used(0.0),
     modulus_area(nullptr), rest(nullptr), prestretch(nullptr), gamma(nullptr), rest_factor(1.0),
     stiff_factor(1.0), damped(false), reference_ready(false), max_length(nullptr)
 {
@@ -147,7 +148,7 @@ void BondPlantCellWall::coeff(int narg, char **arg)
     modulus[i] = e_one;
     thickness[i] = t_one;
     depth[i] = depth_one;
-    modulus_area[i] = e_one > 0.0 ? stretching_stiffness(e_one, t_one, depth_one, 1.0) : 0.0;
+    modulus_area[i] = e_one > 0.0 && depth_one > 0.0 ? stretching_stiffness(e_one, t_one, depth_one, 1.0) : 0.0;
     rest[i] = rest_one;
     prestretch[i] = lambda_one;
     gamma[i] = gamma_one;
@@ -170,6 +171,8 @@ void BondPlantCellWall::init_style()
     error->all(FLERR,
                "Bond plantcell/wall: the dashpot (damping > 0) needs ghost-atom "
                "velocities; add 'comm_modify vel yes'");
+  fluid = find_fluid_model(lmp);
+  refresh_stiffness(true);
   store->attach();
   reference_ready = false;
 }
@@ -250,6 +253,7 @@ void BondPlantCellWall::reference(int type, int owner, tagint partner, double &l
 void BondPlantCellWall::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  refresh_stiffness(false);
   ensure_reference();
   const bool per_cell = !cell_rest_factor.empty() || !cell_stiff_factor.empty();
   if (damped)
@@ -454,6 +458,22 @@ double BondPlantCellWall::timestep_limit()
   return dt_all;
 }
 
+/* ----------------------------------------------------------------------
+   the stiffness of the modulus laws at the slab thickness T of now: the fluid model's (which
+   owns T and may change it while drying) or the given one; `check`: compare given values with
+   the model's (init)
+------------------------------------------------------------------------- */
+
+void BondPlantCellWall::refresh_stiffness(bool check)
+{
+  if (!check && (!fluid || fluid->slab_thickness() == depth_used)) return;
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    if (setflag[i] && modulus[i] > 0.0)
+      modulus_area[i] = stretching_stiffness(modulus[i], thickness[i],
+                          wall_law_depth(lmp, "Bond plantcell/wall", i, depth[i], fluid), 1.0);
+  depth_used = fluid ? fluid->slab_thickness() : 0.0;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void BondPlantCellWall::write_restart(FILE *fp)
@@ -474,8 +494,9 @@ void BondPlantCellWall::read_restart(FILE *fp)
     MPI_Bcast(&a[1], n, MPI_DOUBLE, 0, world);
   }
   for (int i = 1; i <= n; i++) {
-    modulus_area[i] =
-        modulus[i] > 0.0 ? stretching_stiffness(modulus[i], thickness[i], depth[i], 1.0) : 0.0;
+    modulus_area[i] = modulus[i] > 0.0 && depth[i] > 0.0
+        ? stretching_stiffness(modulus[i], thickness[i], depth[i], 1.0)
+        : 0.0;
     setflag[i] = 1;
   }
 }
@@ -507,7 +528,8 @@ void BondPlantCellWall::write_data(FILE *fp)
   for (int i = 1; i <= atom->nbondtypes; i++) {
     std::string line = std::to_string(i);
     if (modulus[i] > 0.0)
-      line += fmt::format(" modulus {} {} {}", modulus[i], thickness[i], depth[i]);
+      line += fmt::format(" modulus {} {} {}", modulus[i], thickness[i],
+                          depth[i] > 0.0 ? depth[i] : fluid->given_thickness());
     else
       line += fmt::format(" k_s {}", k_direct[i]);
     if (rest[i] > 0.0)

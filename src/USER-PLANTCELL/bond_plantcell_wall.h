@@ -57,7 +57,9 @@ class BondPlantCellWall : public Bond, public PlantCell::WallModel {
   double *k_direct;        // k_s given directly (force/distance), 0 with `modulus`
   double *modulus;         // E_w (pressure), 0 with `k_s`
   double *thickness;       // wall thickness t (distance)
-  double *depth;           // out-of-plane thickness T (distance)
+  double *depth;           // out-of-plane thickness T as given (distance), 0: the fluid model's
+  PlantCell::FluidModel *fluid;    // owner of T, or nullptr
+  double depth_used;               // the model's T that the stiffnesses were computed with
   double *modulus_area;    // E_w t T (force)
   double *rest;            // rest length given (distance); 0: from the initial geometry
   double *prestretch;      // lambda: rest length = initial length / lambda
@@ -72,6 +74,7 @@ class BondPlantCellWall : public Bond, public PlantCell::WallModel {
   PlantCell::ReferenceStore *store;    // initial length of every bond, per atom
 
   void allocate();
+  void refresh_stiffness(bool check);
   void ensure_reference();
   // reference rest length and stiffness of a bond of `type` stored at local atom `owner`
   void reference(int type, int owner, tagint partner, double &l_ref, double &k_ref) const;

@@ -1,20 +1,26 @@
 /* ----------------------------------------------------------------------
-   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
 
    compute plantcell/cell: per-cell (per-molecule) metrics of the wall polygon and the cell
-   fluid, and their averages. Nothing is gathered: every rank adds the terms of what it owns
-   (wall edges, wall bonds, fluid particles) into per-cell sums that are reduced over MPI.
-     pass 1: counts, masses, pressure and density sums, wall-bond length/force sums, a reference
-             point per cell (mean of the wall vertices) and the cell's range of wall atom IDs;
-     pass 2: the polygon's shoelace sums (plantcell_polygon.h) over the edges (k, k+1), each
-             evaluated by the owner of atom k with the closest image of k+1, in coordinates
-             unwrapped by the owner's image flags and taken relative to the reference point;
-     pass 3: leaks (fluid particles outside their own wall polygon) and neighbour statistics
-             (interactions of each fluid particle: particles of its cell within 2h), with an
-             occasional full neighbour list of radius 2h.
-   Ring order = wall atom IDs: the wall particles of a cell carry consecutive IDs in ring order
-   (as plantcell/create makes them), the last one joined to the first. An error says when the
-   bonds of a cell do not follow that order (a broken ring).
+   fluid (columns: plantcell_columns.h), their cluster values, and each atom's cell row.
+   Nothing is gathered: every rank adds the terms of what it owns (wall edges, wall bonds, fluid
+   particles) into per-cell sums that are reduced over MPI, in four passes:
+     contents:   counts, masses, pressure, density and volume sums, wall-bond length and force
+                 sums, a reference point per cell (mean of the wall vertices);
+     polygons:   the shoelace sums (plantcell_polygon.h) over the ring edges (k, next(k)) of
+                 the wall rings (plantcell_rings.h), each by the owner of k with the closest
+                 image of next(k), in coordinates unwrapped by the owner's image flags and taken
+                 relative to the reference point;
+     neighbors:  leaks (fluid particles outside their own wall polygon) and the interactions of
+                 each fluid particle (particles of its cell within 2h), with an occasional full
+                 neighbor list of radius 2h;
+     rows:       the per-cell table, then its cluster reduction (the global vector).
+   The fluid/wall types and h follow pair_style plantcell/sph, which owns them.
 ------------------------------------------------------------------------- */
 
 #include "compute_plantcell_cell.h"
@@ -29,9 +35,9 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair.h"
+#include "plantcell_columns.h"
 #include "plantcell_compat.h"
 #include "plantcell_kernel.h"
-#include "plantcell_model.h"
 #include "plantcell_polygon.h"
 #include "update.h"
 
@@ -43,7 +49,7 @@ using namespace PlantCell;
 
 namespace {
 
-// pass-1 sums per cell
+// contents sums per cell
 enum {
   S_NWALL,
   S_X,
@@ -52,23 +58,27 @@ enum {
   S_FMASS,
   S_PRESSURE,
   S_RHO,
+  S_VOLUME,
   S_NBOND,
   S_BLEN,
   S_STRETCH,
   S_FORCE,
-  S_NSTEP,
   S_NSUMS
 };
-// pass-1 minima per cell: lowest wall ID, minus the highest wall ID
-enum { R_TMIN, R_MTMAX, R_NRING };
+// neighbor sums and extremes per cell
+enum { N_SUM, N_NONE, N_COUNTED, N_LEAKS, N_NSUMS };
+enum { E_MAX, E_MINUS_MIN, E_NEXTREMES };
 
 }    // namespace
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   compute ID group plantcell/cell [fluid_type T] [wall_type T] [h H]
+------------------------------------------------------------------------- */
 
 ComputePlantCellCell::ComputePlantCellCell(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), h_keyword(0.0), h(0.0), fluid(nullptr), list(nullptr), ncells(0),
-    table(nullptr)
+    Compute(lmp, narg, arg), fluid_types_given(0), wall_types_given(0), h_keyword(0.0), h(0.0),
+    fluid(nullptr), list(nullptr), ncells(0), evaluated_at(-1), table(nullptr), nmax_atom(0),
+    atom_table(nullptr)
 {
   if (!atom->molecule_flag)
     error->all(FLERR,
@@ -80,16 +90,17 @@ ComputePlantCellCell::ComputePlantCellCell(LAMMPS *lmp, int narg, char **arg) :
   const int ntypes = atom->ntypes;
   is_fluid.assign(ntypes + 1, 0);
   is_wall.assign(ntypes + 1, 0);
-  std::string fluid_types = "1", wall_types = "2";
   int iarg = 3;
   while (iarg < narg) {
     if (iarg + 2 > narg)
       error->all(FLERR, "Compute plantcell/cell: missing value after '{}'", arg[iarg]);
-    if (strcmp(arg[iarg], "fluid_type") == 0)
-      fluid_types = arg[iarg + 1];
-    else if (strcmp(arg[iarg], "wall_type") == 0)
-      wall_types = arg[iarg + 1];
-    else if (strcmp(arg[iarg], "h") == 0) {
+    if (strcmp(arg[iarg], "fluid_type") == 0) {
+      select_types("fluid_type", arg[iarg + 1], is_fluid);
+      fluid_types_given = 1;
+    } else if (strcmp(arg[iarg], "wall_type") == 0) {
+      select_types("wall_type", arg[iarg + 1], is_wall);
+      wall_types_given = 1;
+    } else if (strcmp(arg[iarg], "h") == 0) {
       h_keyword = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (h_keyword <= 0.0)
         error->all(FLERR, "Compute plantcell/cell smoothing length h = {} must be > 0",
@@ -98,26 +109,18 @@ ComputePlantCellCell::ComputePlantCellCell(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "Compute plantcell/cell: unknown keyword '{}'", arg[iarg]);
     iarg += 2;
   }
-  for (auto spec :
-       {std::make_pair(&fluid_types, &is_fluid), std::make_pair(&wall_types, &is_wall)}) {
-    int lo, hi;
-    utils::bounds(FLERR, *spec.first, 1, ntypes, lo, hi, error);
-    if (lo < 1 || hi > ntypes)
-      error->all(FLERR, "Compute plantcell/cell: atom types '{}' not in 1-{}", *spec.first, ntypes);
-    for (int t = lo; t <= hi; t++) (*spec.second)[t] = 1;
-  }
-  for (int t = 1; t <= ntypes; t++)
-    if (is_fluid[t] && is_wall[t])
-      error->all(FLERR, "Compute plantcell/cell: atom type {} is both fluid and wall", t);
 
   array_flag = 1;
-  size_array_cols = NCOLUMNS;
+  size_array_cols = CellCol::COUNT;
   size_array_rows_variable = 1;
   extarray = 0;
   vector_flag = 1;
-  size_vector = NVECTOR;
+  size_vector = CellCol::COUNT;
   extvector = 0;
-  vector = new double[NVECTOR];
+  peratom_flag = 1;
+  size_peratom_cols = CellCol::COUNT;
+  vector = new double[CellCol::COUNT];
+  for (int k = 0; k < CellCol::COUNT; k++) vector[k] = 0.0;
   size_array_rows = count_cells();
   grow(size_array_rows);
 }
@@ -127,26 +130,65 @@ ComputePlantCellCell::ComputePlantCellCell(LAMMPS *lmp, int narg, char **arg) :
 ComputePlantCellCell::~ComputePlantCellCell()
 {
   memory->destroy(table);
+  memory->destroy(atom_table);
   delete[] vector;
 }
 
 /* ---------------------------------------------------------------------- */
 
+void ComputePlantCellCell::select_types(const char *what, const std::string &spec,
+                                        std::vector<int> &flags)
+{
+  const int ntypes = atom->ntypes;
+  int lo, hi;
+  utils::bounds(FLERR, spec, 1, ntypes, lo, hi, error);
+  if (lo < 1 || hi > ntypes)
+    error->all(FLERR, "Compute plantcell/cell: atom types '{}' not in 1-{}", spec, ntypes);
+  std::fill(flags.begin(), flags.end(), 0);
+  for (int t = lo; t <= hi; t++) flags[t] = 1;
+  (void) what;
+}
+
+/* ----------------------------------------------------------------------
+   the fluid model owns the type roles and h: without keywords the compute takes them from it;
+   given ones must agree with it
+------------------------------------------------------------------------- */
+
 void ComputePlantCellCell::init()
 {
-  // the fluid model: the pair style itself or a unique plantcell/sph sub-style of pair hybrid
-  fluid = dynamic_cast<FluidModel *>(force->pair);
-  if (!fluid && force->pair)
-    fluid = dynamic_cast<FluidModel *>(force->pair_match("plantcell/sph", 1));
-  h = h_keyword > 0.0 ? h_keyword : (fluid ? fluid->smoothing_length() : 0.0);
-  if (h <= 0.0)
-    error->all(FLERR,
-               "Compute plantcell/cell needs the smoothing length h (neighbours within 2h): "
-               "use pair_style plantcell/sph or the keyword h");
-  if (!fluid && comm->me == 0)
-    error->warning(FLERR,
-                   "Compute plantcell/cell: no plantcell/sph pair style: the pressure, "
-                   "wall-force theory and consistency columns are 0");
+  fluid = find_fluid_model(lmp);
+  const int ntypes = atom->ntypes;
+  if (fluid) {
+    for (int t = 1; t <= ntypes; t++) {
+      const Role role = fluid->role(t);
+      if (!fluid_types_given) is_fluid[t] = role == FLUID;
+      if (!wall_types_given) is_wall[t] = role == WALL;
+      if ((is_fluid[t] && role != FLUID) || (is_wall[t] && role != WALL))
+        error->all(FLERR,
+                   "Compute plantcell/cell: atom type {} is given as a {} type but "
+                   "pair_style plantcell/sph (pair_coeff) makes it a {} type",
+                   t, is_fluid[t] ? "fluid" : "wall",
+                   role == FLUID ? "fluid" : (role == WALL ? "wall" : "role-less"));
+    }
+    if (h_keyword > 0.0)
+      check_owned(lmp, "Compute plantcell/cell", "h", h_keyword, fluid->smoothing_length());
+    h = fluid->smoothing_length();
+  } else {
+    if (!fluid_types_given) is_fluid.assign(ntypes + 1, 0), is_fluid[1] = 1;
+    if (!wall_types_given && ntypes >= 2) is_wall.assign(ntypes + 1, 0), is_wall[2] = 1;
+    h = h_keyword;
+    if (h <= 0.0)
+      error->all(FLERR,
+                 "Compute plantcell/cell needs the smoothing length h (neighbors within 2h): "
+                 "use pair_style plantcell/sph or the keyword h");
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Compute plantcell/cell: no plantcell/sph pair style: the pressure, "
+                     "wall-force theory and consistency columns are 0");
+  }
+  for (int t = 1; t <= ntypes; t++)
+    if (is_fluid[t] && is_wall[t])
+      error->all(FLERR, "Compute plantcell/cell: atom type {} is both fluid and wall", t);
 
   const double list_cutoff = KERNEL_SUPPORT * h + neighbor->skin;
   double ghost_cutoff = comm->cutghostuser;
@@ -158,6 +200,8 @@ void ComputePlantCellCell::init()
                KERNEL_SUPPORT * h, neighbor->skin, ghost_cutoff);
   PlantCellCompat::request_list(neighbor, this, instance_me,
                                 PlantCellCompat::ListKind::FULL_OCCASIONAL, list_cutoff);
+  evaluated_at = -1;
+  ring_topology.invalidate();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -186,24 +230,75 @@ void ComputePlantCellCell::grow(int n)
 {
   ncells = n;
   memory->destroy(table);
-  memory->create(table, MAX(n, 1), NCOLUMNS, "plantcell/cell:table");
+  memory->create(table, MAX(n, 1), CellCol::COUNT, "plantcell/cell:table");
   array = table;
   sums.assign((size_t) n * S_NSUMS, 0.0);
-  ring.assign((size_t) n * R_NRING, 0.0);
   shape_sums.assign((size_t) n * POLY_NTERMS, 0.0);
   reach2.assign((size_t) n, 0.0);
-  leaks.assign((size_t) n, 0.0);
+  neighbor_sums.assign((size_t) n * N_NSUMS, 0.0);
+  neighbor_extremes.assign((size_t) n * E_NEXTREMES, 0.0);
+  orientation.assign((size_t) n, 0);
+  signed_area.assign((size_t) n + 1, 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+const RingTopology &ComputePlantCellCell::rings()
+{
+  ring_topology.update(lmp, is_wall, "Compute plantcell/cell");
+  return ring_topology;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void ComputePlantCellCell::compute_array()
 {
-  invoked_array = update->ntimestep;
+  evaluate();
+}
+
+void ComputePlantCellCell::compute_vector()
+{
+  evaluate();
+}
+
+/* ----------------------------------------------------------------------
+   all passes, once per time step
+------------------------------------------------------------------------- */
+
+void ComputePlantCellCell::evaluate()
+{
+  if (evaluated_at == update->ntimestep && update->whichflag != 0) return;
   const int n = count_cells();
   if (n != ncells) grow(n);
   size_array_rows = ncells;
+  rings();
+  sum_cell_contents(false);
+  sum_polygons();
+  count_neighbors_and_leaks();
+  fill_rows();
+  reduce_rows();
+  // the array and the vector are current (a variable between runs may use them)
+  evaluated_at = invoked_array = invoked_vector = update->ntimestep;
+}
 
+/* ---------------------------------------------------------------------- */
+
+void ComputePlantCellCell::measure_rings()
+{
+  const int n = count_cells();
+  if (n != ncells) grow(n);
+  rings();
+  sum_cell_contents(true);
+  sum_polygons();
+}
+
+/* ----------------------------------------------------------------------
+   counts and sums of what this rank owns (the wall vertices alone: the polygons' reference
+   points)
+------------------------------------------------------------------------- */
+
+void ComputePlantCellCell::sum_cell_contents(bool walls_only)
+{
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask, *type = atom->type;
   const tagint *tag = atom->tag, *molecule = atom->molecule;
@@ -211,39 +306,30 @@ void ComputePlantCellCell::compute_array()
   const imageint *image = atom->image;
   const double *rmass = atom->rmass, *mass = atom->mass, *rho = atom->rho;
   const double *pressure = fluid ? fluid->pressure() : nullptr;
-  const double thickness = fluid ? fluid->slab_thickness() : 0.0;
   Bond *bond = force->bond;
-  // the per-cell index of a local atom in the group, or -1
-  auto cell_of = [&](int i) {
-    return (mask[i] & groupbit) && molecule[i] >= 1 ? (int) (molecule[i] - 1) : -1;
-  };
-
-  // ---- pass 1: counts and sums of what this rank owns
 
   std::fill(sums.begin(), sums.end(), 0.0);
-  for (int c = 0; c < ncells; c++) {
-    ring[R_NRING * c + R_TMIN] = (double) MAXTAGINT;
-    ring[R_NRING * c + R_MTMAX] = 0.0;
-  }
   for (int i = 0; i < nlocal; i++) {
-    const int c = cell_of(i);
-    if (c < 0) continue;
-    double *s = &sums[(size_t) S_NSUMS * c];
+    if (!(mask[i] & groupbit) || molecule[i] < 1) continue;
+    double *s = &sums[(size_t) S_NSUMS * (molecule[i] - 1)];
     if (is_fluid[type[i]]) {
+      if (walls_only) continue;
+      const double m = rmass ? rmass[i] : mass[type[i]];
       s[S_NFLUID] += 1.0;
-      s[S_FMASS] += rmass ? rmass[i] : mass[type[i]];
+      s[S_FMASS] += m;
       if (pressure) s[S_PRESSURE] += pressure[i];
-      if (rho) s[S_RHO] += rho[i];
+      if (rho) {
+        s[S_RHO] += rho[i];
+        s[S_VOLUME] += m / rho[i];
+      }
     } else if (is_wall[type[i]]) {
       double xu[3];
       domain->unmap(x[i], image[i], xu);
       s[S_NWALL] += 1.0;
       s[S_X] += xu[0];
       s[S_Y] += xu[1];
-      double *r = &ring[(size_t) R_NRING * c];
-      r[R_TMIN] = MIN(r[R_TMIN], (double) tag[i]);
-      r[R_MTMAX] = MIN(r[R_MTMAX], -(double) tag[i]);
-      // wall bonds within the cell, each once (stored twice when newton_bond is off)
+      if (walls_only) continue;
+      // the cell's own wall bonds, each once (stored twice when newton_bond is off)
       for (int m = 0; m < atom->num_bond[i]; m++) {
         const int btype = atom->bond_type[i][m];
         const tagint partner = atom->bond_atom[i][m];
@@ -260,7 +346,6 @@ void ComputePlantCellCell::compute_array()
         const double rsq = dx * dx + dy * dy + dz * dz, r_ij = sqrt(rsq);
         s[S_NBOND] += 1.0;
         s[S_BLEN] += r_ij;
-        if (partner - tag[i] == 1 || tag[i] - partner == 1) s[S_NSTEP] += 1.0;
         if (bond) {
           const double r0 = bond->equilibrium_distance(btype);
           if (r0 > 0.0) s[S_STRETCH] += r_ij / r0;
@@ -272,103 +357,68 @@ void ComputePlantCellCell::compute_array()
     }
   }
   MPI_Allreduce(MPI_IN_PLACE, sums.data(), (int) sums.size(), MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(MPI_IN_PLACE, ring.data(), (int) ring.size(), MPI_DOUBLE, MPI_MIN, world);
+}
 
-  // a ring numbered in ring order has nwall - 1 bonds between consecutive IDs (+ the closing one)
-  for (int c = 0; c < ncells; c++) {
-    const double *s = &sums[(size_t) S_NSUMS * c];
-    if (s[S_NBOND] > 0.0 && (s[S_NBOND] != s[S_NWALL] || s[S_NSTEP] < s[S_NWALL] - 1.0))
-      error->all(FLERR,
-                 "Compute plantcell/cell: the wall bonds of cell {} do not form one closed ring "
-                 "in atom-ID order ({} wall particles, {} bonds, {} of them between consecutive "
-                 "IDs); its polygon would be wrong: give each cell's wall particles consecutive "
-                 "IDs in ring order joined by one bond each (as plantcell/create does)",
-                 c + 1, s[S_NWALL], s[S_NBOND], s[S_NSTEP]);
-  }
+/* ----------------------------------------------------------------------
+   polygon sums over the ring edges k -> next(k) owned here
+------------------------------------------------------------------------- */
 
-  // ---- pass 2: polygon sums over the edges k -> k+1 owned here
-
+void ComputePlantCellCell::sum_polygons()
+{
+  const int *mask = atom->mask;
+  const tagint *molecule = atom->molecule;
+  double **x = atom->x;
+  const imageint *image = atom->image;
   std::fill(shape_sums.begin(), shape_sums.end(), 0.0);
-  std::fill(reach2.begin(), reach2.end(),
-            0.0);    // minus the squared distance of the farthest vertex
-  for (int i = 0; i < nlocal; i++) {
-    const int c = cell_of(i);
-    if (c < 0 || !is_wall[type[i]]) continue;
+  std::fill(reach2.begin(), reach2.end(), 0.0);    // minus the squared distance of the farthest vertex
+  for (const RingTopology::Link &link : ring_topology.links()) {
+    const int i = link.atom, j = link.next;
+    if (!(mask[i] & groupbit)) continue;
+    const int c = (int) (molecule[i] - 1);
     const double *s = &sums[(size_t) S_NSUMS * c];
-    const double *r = &ring[(size_t) R_NRING * c];
-    const tagint tmin = (tagint) r[R_TMIN], tmax = (tagint) -r[R_MTMAX];
-    const tagint next = tag[i] < tmax ? tag[i] + 1 : tmin;
-    int j = atom->map(next);
-    if (j < 0)
-      PlantCellCompat::error_one(
-          lmp, FLERR,
-          fmt::format("Compute plantcell/cell: wall atom {} (ring neighbour of {}) missing: "
-                      "increase the ghost cutoff",
-                      next, tag[i]));
-    j = domain->closest_image(i, j);
     double xu[3];
     domain->unmap(x[i], image[i], xu);
     const double ax = xu[0] - s[S_X] / s[S_NWALL], ay = xu[1] - s[S_Y] / s[S_NWALL];
     const double bx = ax + (x[j][0] - x[i][0]), by = ay + (x[j][1] - x[i][1]);
-    double *p = &shape_sums[(size_t) POLY_NTERMS * c];
-    add_edge_terms(ax, ay, bx, by, p);
+    add_edge_terms(ax, ay, bx, by, &shape_sums[(size_t) POLY_NTERMS * c]);
     reach2[c] = MIN(reach2[c], -(ax * ax + ay * ay));
   }
   MPI_Allreduce(MPI_IN_PLACE, shape_sums.data(), (int) shape_sums.size(), MPI_DOUBLE, MPI_SUM,
                 world);
   MPI_Allreduce(MPI_IN_PLACE, reach2.data(), ncells, MPI_DOUBLE, MPI_MIN, world);
-
-  std::vector<int> orientation(ncells, 0);
+  signed_area[0] = 0.0;
   for (int c = 0; c < ncells; c++) {
-    const double *s = &sums[(size_t) S_NSUMS * c];
-    double *row = table[c];
-    for (int k = 0; k < NCOLUMNS; k++) row[k] = 0.0;
-    row[NWALL] = s[S_NWALL];
-    row[NFLUID] = s[S_NFLUID];
-    row[FLUID_MASS] = s[S_FMASS];
-    if (s[S_NFLUID] > 0.0) {
-      row[PRESSURE] = s[S_PRESSURE] / s[S_NFLUID];
-      row[DENSITY] = s[S_RHO] / s[S_NFLUID];
-    }
-    if (s[S_NBOND] > 0.0) {
-      row[BOND_LENGTH] = s[S_BLEN] / s[S_NBOND];
-      row[STRETCH] = s[S_STRETCH] / s[S_NBOND];
-      row[BOND_FORCE] = s[S_FORCE] / s[S_NBOND];
-    }
-    if (s[S_NWALL] < 3.0) continue;
-    const PolygonShape shape = polygon_shape(&shape_sums[(size_t) POLY_NTERMS * c]);
-    orientation[c] = shape.orientation;
-    row[AREA] = shape.area;
-    row[PERIMETER] = shape.perimeter;
-    row[DIAMETER] = shape.equivalent_diameter;
-    row[ROUNDNESS] = shape.roundness;
-    row[ELONGATION] = shape.elongation;
-    row[COMPACTNESS] = shape.compactness;
-    row[MAJOR_AXIS] = shape.major;
-    row[MINOR_AXIS] = shape.minor;
-    row[CENTROID_X] = shape.cx + s[S_X] / s[S_NWALL];
-    row[CENTROID_Y] = shape.cy + s[S_Y] / s[S_NWALL];
-    // Laplace: the wall tension of a pressurised cylinder of radius r and height T is P r T
-    row[FORCE_THEORY] = row[PRESSURE] * 0.5 * shape.equivalent_diameter * thickness;
-    if (row[FORCE_THEORY] != 0.0)
-      row[CONSISTENCY] = (row[BOND_FORCE] - row[FORCE_THEORY]) / row[FORCE_THEORY];
+    const bool ring = sums[(size_t) S_NSUMS * c + S_NWALL] >= 3.0;
+    const double area_signed = ring ? 0.5 * shape_sums[(size_t) POLY_NTERMS * c + POLY_AREA2] : 0.0;
+    orientation[c] = area_signed > 0.0 ? 1 : (area_signed < 0.0 ? -1 : 0);
+    signed_area[c + 1] = area_signed;
   }
+}
 
-  // ---- pass 3: leaks and the fluid particles' neighbour counts within 2h (same cell, in the group)
+/* ----------------------------------------------------------------------
+   leaks and the fluid particles' neighbor counts within 2h (same cell, in the group)
+------------------------------------------------------------------------- */
 
+void ComputePlantCellCell::count_neighbors_and_leaks()
+{
+  const int *mask = atom->mask, *type = atom->type;
+  const tagint *tag = atom->tag, *molecule = atom->molecule;
+  double **x = atom->x;
+  const imageint *image = atom->image;
   neighbor->build_one(list);
   const double support_sq = KERNEL_SUPPORT * KERNEL_SUPPORT * h * h;
   const double list_cutoff_sq =
       (KERNEL_SUPPORT * h + neighbor->skin) * (KERNEL_SUPPORT * h + neighbor->skin);
-  std::fill(leaks.begin(), leaks.end(), 0.0);
-  double nmax = 0.0, nmin = (double) MAXSMALLINT, nsum = 0.0, nnone = 0.0, ncounted = 0.0;
+  std::fill(neighbor_sums.begin(), neighbor_sums.end(), 0.0);
+  for (int c = 0; c < ncells; c++) {
+    neighbor_extremes[E_NEXTREMES * c + E_MAX] = 0.0;
+    neighbor_extremes[E_NEXTREMES * c + E_MINUS_MIN] = -(double) MAXSMALLINT;
+  }
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    const int c = cell_of(i);
-    if (c < 0) continue;
+    if (!(mask[i] & groupbit) || molecule[i] < 1) continue;
+    const int c = (int) (molecule[i] - 1);
     const bool fluid_i = is_fluid[type[i]] && orientation[c] != 0;
-    const double *r = &ring[(size_t) R_NRING * c];
-    const tagint tmin = (tagint) r[R_TMIN], tmax = (tagint) -r[R_MTMAX];
     const Vec2 p{x[i][0], x[i][1]};
     NearestEdgeSide nearest;
     int count = 0;
@@ -380,11 +430,11 @@ void ComputePlantCellCell::compute_array()
       if (dx * dx + dy * dy + dz * dz >= support_sq) continue;
       count++;
       if (!fluid_i || !is_wall[type[j]]) continue;
-      // the two wall edges at vertex j, directed in ring order; a ring neighbour of a ghost j
+      // the two wall edges at vertex j, directed in ring order; a ring neighbor of a ghost j
       // may lie beyond the ghost region, and then its closest image is a far one: skip that edge
       // (in the Voronoi region of vertex j either edge gives the right side)
-      const tagint prev = tag[j] > tmin ? tag[j] - 1 : tmax,
-                   next = tag[j] < tmax ? tag[j] + 1 : tmin;
+      const tagint prev = ring_topology.prev_id(tag[j], molecule[j]),
+                   next = ring_topology.next_id(tag[j], molecule[j]);
       const Vec2 v{x[j][0], x[j][1]};
       for (const tagint t : {prev, next}) {
         int k = atom->map(t);
@@ -399,11 +449,13 @@ void ComputePlantCellCell::compute_array()
       }
     }
     if (!is_fluid[type[i]]) continue;
-    nmax = MAX(nmax, (double) count);
-    nmin = MIN(nmin, (double) count);
-    nsum += count;
-    ncounted += 1.0;
-    if (count == 0) nnone += 1.0;
+    double *ns = &neighbor_sums[(size_t) N_NSUMS * c];
+    double *ne = &neighbor_extremes[(size_t) E_NEXTREMES * c];
+    ne[E_MAX] = MAX(ne[E_MAX], (double) count);
+    ne[E_MINUS_MIN] = MAX(ne[E_MINUS_MIN], -(double) count);
+    ns[N_SUM] += count;
+    ns[N_COUNTED] += 1.0;
+    if (count == 0) ns[N_NONE] += 1.0;
     if (!fluid_i) continue;
     bool inside;
     if (nearest.found())
@@ -416,48 +468,138 @@ void ComputePlantCellCell::compute_array()
       const double dx = xu[0] - s[S_X] / s[S_NWALL], dy = xu[1] - s[S_Y] / s[S_NWALL];
       inside = dx * dx + dy * dy <= -reach2[c];
     }
-    if (!inside) leaks[c] += 1.0;
+    if (!inside) ns[N_LEAKS] += 1.0;
   }
-  MPI_Allreduce(MPI_IN_PLACE, leaks.data(), ncells, MPI_DOUBLE, MPI_SUM, world);
-  double stats_max[2] = {nmax, -nmin}, stats_sum[3] = {nsum, nnone, ncounted};
-  MPI_Allreduce(MPI_IN_PLACE, stats_max, 2, MPI_DOUBLE, MPI_MAX, world);
-  MPI_Allreduce(MPI_IN_PLACE, stats_sum, 3, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(MPI_IN_PLACE, neighbor_sums.data(), (int) neighbor_sums.size(), MPI_DOUBLE,
+                MPI_SUM, world);
+  MPI_Allreduce(MPI_IN_PLACE, neighbor_extremes.data(), (int) neighbor_extremes.size(),
+                MPI_DOUBLE, MPI_MAX, world);
+}
 
-  // ---- global vector: cell averages (cells with a wall ring) and the totals
+/* ----------------------------------------------------------------------
+   the per-cell table from the reduced sums
+------------------------------------------------------------------------- */
 
-  int nvalid = 0;
-  for (int k = 0; k < NVECTOR; k++) vector[k] = 0.0;
-  double leaks_total = 0.0;
+void ComputePlantCellCell::fill_rows()
+{
+  const double thickness = fluid ? fluid->slab_thickness() : 0.0;
   for (int c = 0; c < ncells; c++) {
-    table[c][LEAKS] = leaks[c];
-    leaks_total += leaks[c];
-    if (table[c][NWALL] < 3.0) continue;
-    nvalid++;
-    for (int k = 0; k < NCOLUMNS; k++) vector[k] += table[c][k];
-  }
-  if (nvalid)
-    for (int k = 0; k < NCOLUMNS; k++) vector[k] /= nvalid;
-  vector[NCELLS] = nvalid;
-  vector[LEAKS_TOTAL] = leaks_total;
-  if (stats_sum[2] > 0.0) {
-    vector[NEIGH_MAX] = stats_max[0];
-    vector[NEIGH_MIN] = -stats_max[1];
-    vector[NEIGH_AVE] = stats_sum[0] / stats_sum[2];
-    vector[NEIGH_NONE] = stats_sum[1];
+    const double *s = &sums[(size_t) S_NSUMS * c];
+    const double *ns = &neighbor_sums[(size_t) N_NSUMS * c];
+    const double *ne = &neighbor_extremes[(size_t) E_NEXTREMES * c];
+    double *row = table[c];
+    for (int k = 0; k < CellCol::COUNT; k++) row[k] = 0.0;
+    row[CellCol::NWALL] = s[S_NWALL];
+    row[CellCol::NFLUID] = s[S_NFLUID];
+    row[CellCol::FLUID_MASS] = s[S_FMASS];
+    if (s[S_NFLUID] > 0.0) {
+      row[CellCol::PRESSURE] = s[S_PRESSURE] / s[S_NFLUID];
+      row[CellCol::DENSITY] = s[S_RHO] / s[S_NFLUID];
+    }
+    if (s[S_NBOND] > 0.0) {
+      row[CellCol::BOND_LENGTH] = s[S_BLEN] / s[S_NBOND];
+      row[CellCol::STRETCH] = s[S_STRETCH] / s[S_NBOND];
+      row[CellCol::BOND_FORCE] = s[S_FORCE] / s[S_NBOND];
+    }
+    row[CellCol::LEAKS] = ns[N_LEAKS];
+    if (ns[N_COUNTED] > 0.0) {
+      row[CellCol::NEIGH_MAX] = ne[E_MAX];
+      row[CellCol::NEIGH_MIN] = -ne[E_MINUS_MIN];
+      row[CellCol::NEIGH_AVE] = ns[N_SUM] / ns[N_COUNTED];
+      row[CellCol::NEIGH_NONE] = ns[N_NONE];
+    }
+    if (s[S_NWALL] < 3.0) continue;
+    const PolygonShape shape = polygon_shape(&shape_sums[(size_t) POLY_NTERMS * c]);
+    row[CellCol::RING] = 1.0;
+    row[CellCol::AREA] = shape.area;
+    row[CellCol::PERIMETER] = shape.perimeter;
+    row[CellCol::DIAMETER] = shape.equivalent_diameter;
+    row[CellCol::ROUNDNESS] = shape.roundness;
+    row[CellCol::ELONGATION] = shape.elongation;
+    row[CellCol::COMPACTNESS] = shape.compactness;
+    row[CellCol::MAJOR_AXIS] = shape.major;
+    row[CellCol::MINOR_AXIS] = shape.minor;
+    row[CellCol::CENTROID_X] = shape.cx + s[S_X] / s[S_NWALL];
+    row[CellCol::CENTROID_Y] = shape.cy + s[S_Y] / s[S_NWALL];
+    // Laplace: the wall tension of a pressurised cylinder of radius r and height T is P r T
+    row[CellCol::FORCE_THEORY] = row[CellCol::PRESSURE] * 0.5 * shape.equivalent_diameter * thickness;
+    if (row[CellCol::FORCE_THEORY] != 0.0)
+      row[CellCol::CONSISTENCY] =
+          (row[CellCol::BOND_FORCE] - row[CellCol::FORCE_THEORY]) / row[CellCol::FORCE_THEORY];
+    if (thickness > 0.0 && shape.area > 0.0)
+      row[CellCol::FLUID_FILL] = s[S_VOLUME] / (shape.area * thickness);
   }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the cluster value of every column (plantcell_columns.h: Reduction)
+------------------------------------------------------------------------- */
 
-void ComputePlantCellCell::compute_vector()
+void ComputePlantCellCell::reduce_rows()
 {
-  invoked_vector = update->ntimestep;
-  if (invoked_array != update->ntimestep) compute_array();
+  double rings_total = 0.0, fluid_total = 0.0;
+  for (int c = 0; c < ncells; c++) {
+    rings_total += table[c][CellCol::RING];
+    fluid_total += table[c][CellCol::NFLUID];
+  }
+  for (int k = 0; k < CellCol::COUNT; k++) {
+    double value = 0.0;
+    bool any = false;
+    for (int c = 0; c < ncells; c++) {
+      const double *row = table[c];
+      switch (CELL_COLUMNS[k].reduction) {
+        case Reduction::MEAN_RING:
+          if (row[CellCol::RING] > 0.0) value += row[k];
+          break;
+        case Reduction::SUM:
+          value += row[k];
+          break;
+        case Reduction::MAX_FLUID:
+          if (row[CellCol::NFLUID] > 0.0) value = any ? MAX(value, row[k]) : row[k], any = true;
+          break;
+        case Reduction::MIN_FLUID:
+          if (row[CellCol::NFLUID] > 0.0) value = any ? MIN(value, row[k]) : row[k], any = true;
+          break;
+        case Reduction::MEAN_FLUID:
+          value += row[k] * row[CellCol::NFLUID];
+          break;
+      }
+    }
+    if (CELL_COLUMNS[k].reduction == Reduction::MEAN_RING)
+      value = rings_total > 0.0 ? value / rings_total : 0.0;
+    else if (CELL_COLUMNS[k].reduction == Reduction::MEAN_FLUID)
+      value = fluid_total > 0.0 ? value / fluid_total : 0.0;
+    vector[k] = value;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   every atom of the group carries the row of its cell (0 for atoms outside cells)
+------------------------------------------------------------------------- */
+
+void ComputePlantCellCell::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  evaluate();
+  if (atom->nmax > nmax_atom) {
+    memory->destroy(atom_table);
+    nmax_atom = atom->nmax;
+    memory->create(atom_table, nmax_atom, CellCol::COUNT, "plantcell/cell:atom_table");
+    array_atom = atom_table;
+  }
+  const tagint *molecule = atom->molecule;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const bool in_cell = (atom->mask[i] & groupbit) && molecule[i] >= 1 && molecule[i] <= ncells;
+    for (int k = 0; k < CellCol::COUNT; k++)
+      atom_table[i][k] = in_cell ? table[molecule[i] - 1][k] : 0.0;
+  }
 }
 
 /* ---------------------------------------------------------------------- */
 
 double ComputePlantCellCell::memory_usage()
 {
-  return (double) ncells * (NCOLUMNS + S_NSUMS + R_NRING + POLY_NTERMS + 2) * sizeof(double);
+  return (double) ncells * (CellCol::COUNT + S_NSUMS + POLY_NTERMS + N_NSUMS + E_NEXTREMES + 3) *
+      sizeof(double) +
+      (double) nmax_atom * CellCol::COUNT * sizeof(double);
 }

@@ -1,5 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
 ------------------------------------------------------------------------- */
 
 #ifdef COMPUTE_CLASS
@@ -12,46 +13,59 @@ ComputeStyle(plantcell/cell,ComputePlantCellCell);
 #define LMP_COMPUTE_PLANTCELL_CELL_H
 
 #include "compute.h"
+#include "plantcell_model.h"
+#include "plantcell_rings.h"
 
 #include <vector>
 
-namespace PlantCell {
-class FluidModel;
-}
-
 namespace LAMMPS_NS {
 
-class ComputePlantCellCell : public Compute {
+class ComputePlantCellCell : public Compute, public PlantCell::CellMetrics {
  public:
-  // columns of the per-cell array (the doc page lists them 1-based)
-  enum Column {
-    AREA, PERIMETER, DIAMETER, ROUNDNESS, ELONGATION, COMPACTNESS, MAJOR_AXIS, MINOR_AXIS,
-    CENTROID_X, CENTROID_Y, NWALL, NFLUID, FLUID_MASS, PRESSURE, DENSITY, STRETCH, BOND_LENGTH,
-    BOND_FORCE, FORCE_THEORY, CONSISTENCY, LEAKS, NCOLUMNS
-  };
-  // global vector: the cell averages of the columns, then these
-  enum Extra { NCELLS = NCOLUMNS, LEAKS_TOTAL, NEIGH_MAX, NEIGH_MIN, NEIGH_AVE, NEIGH_NONE, NVECTOR };
-
   ComputePlantCellCell(class LAMMPS *, int, char **);
   ~ComputePlantCellCell() override;
   void init() override;
   void init_list(int, class NeighList *) override;
   void compute_array() override;
   void compute_vector() override;
+  void compute_peratom() override;
   double memory_usage() override;
+
+  // PlantCell::CellMetrics
+  void evaluate() override;
+  int cell_count() const override { return ncells; }
+  const double *cell_row(int c) const override { return table[c]; }
+  const double *reduced() const override { return vector; }
+  const std::vector<double> &signed_areas() const override { return signed_area; }
+  void measure_rings() override;
+  const PlantCell::RingTopology &rings() override;
 
  private:
   std::vector<int> is_fluid, is_wall;    // per atom type (1..ntypes)
+  int fluid_types_given, wall_types_given;
   double h_keyword;                      // smoothing length given to the compute (0: from the pair)
-  double h;                              // smoothing length in use; neighbours within 2h
+  double h;                              // smoothing length in use; neighbors within 2h
   PlantCell::FluidModel *fluid;
+  PlantCell::RingTopology ring_topology;
   class NeighList *list;
   int ncells;
-  std::vector<double> sums, ring, shape_sums, reach2, leaks;    // per-cell reduction buffers
-  double **table;                                       // ncells x NCOLUMNS (array)
+  bigint evaluated_at;                   // time step of the last evaluation (-1: none)
+  // per-cell reduction buffers
+  std::vector<double> sums, shape_sums, reach2, neighbor_sums, neighbor_extremes;
+  std::vector<double> signed_area;       // per molecule ID
+  std::vector<int> orientation;          // per cell: +1 / -1 ring sense, 0 no ring
+  double **table;                        // ncells x CellCol::COUNT (array)
+  int nmax_atom;
+  double **atom_table;                   // per atom: its cell's row (per-atom array)
 
+  void select_types(const char *what, const std::string &spec, std::vector<int> &flags);
   int count_cells();
   void grow(int);
+  void sum_cell_contents(bool walls_only);
+  void sum_polygons();
+  void count_neighbors_and_leaks();
+  void fill_rows();
+  void reduce_rows();
 };
 
 }    // namespace LAMMPS_NS

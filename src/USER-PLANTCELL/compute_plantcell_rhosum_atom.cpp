@@ -20,6 +20,7 @@
 #include "neighbor.h"
 #include "pair.h"
 #include "plantcell_compat.h"
+#include "plantcell_model.h"
 #include "plantcell_rhosum.h"
 #include "update.h"
 
@@ -31,18 +32,18 @@ using namespace PlantCell;
 /* ---------------------------------------------------------------------- */
 
 ComputePlantCellRhosumAtom::ComputePlantCellRhosumAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), kernel(KernelKind::CUBIC), thickness(1.0), nmax(0), rhosum(nullptr),
-    list(nullptr)
+    Compute(lmp, narg, arg), h(0.0), h_given(0.0), kernel(KernelKind::CUBIC), kernel_given(false),
+    thickness(1.0), thickness_given(0.0), nmax(0), rhosum(nullptr), list(nullptr)
 {
-  if (narg < 4)
-    error->all(FLERR,
-               "Illegal compute plantcell/rhosum/atom command: expected "
-               "'compute ID group plantcell/rhosum/atom h [kernel name]'");
-  h = utils::numeric(FLERR, arg[3], false, lmp);
-  if (h <= 0.0)
-    error->all(FLERR, "Compute plantcell/rhosum/atom smoothing length h = {} must be > 0", arg[3]);
-
-  int iarg = 4;
+  int iarg = 3;
+  // the smoothing length may come first (without pair_style plantcell/sph it is required)
+  if (iarg < narg && utils::is_double(arg[iarg])) {
+    h_given = utils::numeric(FLERR, arg[iarg], false, lmp);
+    if (h_given <= 0.0)
+      error->all(FLERR, "Compute plantcell/rhosum/atom smoothing length h = {} must be > 0",
+                 arg[iarg]);
+    iarg++;
+  }
   while (iarg < narg) {
     if (strcmp(arg[iarg], "kernel") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "Compute plantcell/rhosum/atom: missing kernel name");
@@ -50,11 +51,12 @@ ComputePlantCellRhosumAtom::ComputePlantCellRhosumAtom(LAMMPS *lmp, int narg, ch
         error->all(FLERR,
                    "Compute plantcell/rhosum/atom: unknown kernel '{}' (cubic, wendland or lucy)",
                    arg[iarg + 1]);
+      kernel_given = true;
       iarg += 2;
     } else if (strcmp(arg[iarg], "thickness") == 0) {
       if (iarg + 2 > narg) error->all(FLERR, "Compute plantcell/rhosum/atom: missing thickness");
-      thickness = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (thickness <= 0.0)
+      thickness_given = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (thickness_given <= 0.0)
         error->all(FLERR, "Compute plantcell/rhosum/atom thickness = {} must be > 0",
                    arg[iarg + 1]);
       iarg += 2;
@@ -77,6 +79,31 @@ ComputePlantCellRhosumAtom::~ComputePlantCellRhosumAtom()
 
 void ComputePlantCellRhosumAtom::init()
 {
+  // pair_style plantcell/sph owns h, the kernel and the slab thickness; without it they are
+  // the keywords' (h required; areal density without thickness)
+  const FluidModel *fluid = find_fluid_model(lmp);
+  if (fluid) {
+    const std::string command = "Compute plantcell/rhosum/atom";
+    if (h_given > 0.0) check_owned(lmp, command, "h", h_given, fluid->smoothing_length());
+    if (thickness_given > 0.0)
+      check_owned(lmp, command, "thickness", thickness_given, fluid->given_thickness());
+    if (kernel_given && kernel != fluid->kernel_kind())
+      error->all(FLERR,
+                 "Compute plantcell/rhosum/atom: kernel {} differs from the kernel {} of "
+                 "pair_style plantcell/sph, which owns it; give it once (to the pair style)",
+                 kernel_name(kernel), kernel_name(fluid->kernel_kind()));
+    h = fluid->smoothing_length();
+    kernel = fluid->kernel_kind();
+    thickness = fluid->slab_thickness();
+  } else {
+    if (h_given <= 0.0)
+      error->all(FLERR,
+                 "Compute plantcell/rhosum/atom needs the smoothing length h: 'compute ID group "
+                 "plantcell/rhosum/atom h [kernel name] [thickness T]', or pair_style "
+                 "plantcell/sph (which owns it)");
+    h = h_given;
+    thickness = thickness_given > 0.0 ? thickness_given : 1.0;
+  }
   // the list radius includes the skin, as LAMMPS's own custom-cutoff lists do
   const double list_cutoff = KERNEL_SUPPORT * h + neighbor->skin;
   // what the ghost cutoff will be (comm->init() has not run yet when computes are initialised)
@@ -128,7 +155,7 @@ template <class K> void ComputePlantCellRhosumAtom::sum_density(const BoundKerne
   auto mass_of = [&](int k) {
     return rmass ? rmass[k] : mass[type[k]];
   };
-  auto every_neighbour = [](int) {
+  auto every_neighbor = [](int) {
     return true;
   };
 
@@ -136,7 +163,7 @@ template <class K> void ComputePlantCellRhosumAtom::sum_density(const BoundKerne
     const int i = list->ilist[ii];
     rhosum[i] = (mask[i] & groupbit) ? inv_thickness *
             summation_density(w, i, list->firstneigh[i], list->numneigh[i], NEIGHMASK, x, mass_of,
-                              every_neighbour)
+                              every_neighbor)
                                      : 0.0;
   }
 }

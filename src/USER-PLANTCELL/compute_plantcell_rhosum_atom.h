@@ -26,9 +26,11 @@ class ComputePlantCellRhosumAtom : public Compute {
   double memory_usage() override;
 
  private:
-  double h;                       // smoothing length (kernel support is 2h)
+  double h, h_given;              // smoothing length (kernel support is 2h); as given (0: none)
   PlantCell::KernelKind kernel;
+  bool kernel_given;
   double thickness;               // 2-D slab thickness the areal sum is divided by
+  double thickness_given;         // as given (0: none)
   int nmax;
   double *rhosum;
   class NeighList *list;

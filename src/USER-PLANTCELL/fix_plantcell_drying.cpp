@@ -1,35 +1,36 @@
 /* ----------------------------------------------------------------------
-   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
 
    fix plantcell/drying: steps the normalised moisture x = X/X0 through a schedule of quasi-static
-   stages inside one run. Entering a stage applies the laws of plantcell_drying.h as functions of
-   x alone: the group's masses follow m/m0 = s + (1 - s) x; every atom's rho is rescaled by the
-   ratio of its SPH summation density after/before the mass change (so nothing jumps: rho stays
-   what the continuity equation would have carried with the new masses); the wall rest length
-   and stiffness factors go to PlantCell::WallModel. With the isotropic thickness law the slab
-   thickness follows T/T0 = (A/A0)^(1/2) at every check (rho ~ 1/T rescaled with it). The stage
-   ends when the kinetic energy has fallen below ke_tol times its stage peak and the mean cell
-   area of a compute plantcell/cell changed less than area_tol between checks, or at a step cap
-   (warning); a row of stage metrics goes to the file, the screen and the global array. After the
-   last stage the fix ends the run (as fix halt does).
-   With `ambient P` every wall ring of the scene carries the pressure P on its outside (a force
-   P T |x_{k+1} - x_{k-1}|/2 on wall particle k along the inward polygon normal): the counterpart of
-   the pair style's background pressure, which keeps the fluid's absolute pressure positive (no
-   tensile clumping when the turgor falls to zero) while the wall carries only the gauge turgor.
-   The stage rows then report the gauge turgor (mean fluid pressure - P) and its consistency.
-   With `virial_correction yes` the fix sets, at every check, the pair style's kernel-gradient
-   factor of every cell to kappa = A / sum_i V_i G_i (plantcell_gradient.h; A the area of its
-   wall polygon), so that the SPH fluid transmits its whole pressure to the wall: without it the
-   wall force falls short by 1 - 1/kappa (~5 %) times (background + turgor)/turgor.
-   With `cell_rate v_name` every cell (molecule ID) dries at its own rate r_c, taken once from an
-   atom-style variable on the group's atoms at the first setup: the cell follows its own moisture
-   x_c = 1 - r_c (1 - x) through the same laws (per-atom masses; per-cell wall factors through
-   PlantCell::WallModel), x being the schedule's (ramped) moisture.
-   Defaults: the laws calibrated on the seven-cell scene against the seed's Table 2 (s 0.48,
-   c 0.16); for a scene with wall rings the ambient pressure is the pair style's background and
-   the virial correction is on. Each stage row also holds the neighbour load: the share of the
-   wall tension that other cells' forces (adhesion) carry, from their virial about each cell's
-   centroid (a cell in a cluster balances at consistency = neighbour load).
+   stages inside one run, in three parts:
+   - stage control (PlantCell::StageControl): each stage's change of x enters in `ramp`
+     increments, one per check; the stage ends when the kinetic energy has fallen below ke_tol
+     times its stage peak and the mean cell area of the compute plantcell/cell changed less than
+     area_tol between checks, or at its step cap (a warning); after the last stage the fix ends
+     the run (as fix halt does);
+   - law application: the laws of plantcell_drying.h as functions of x alone. The group's
+     masses follow m/m0 = s + (1 - s) x; every atom's rho is rescaled by the ratio of its SPH
+     summation density after/before the mass change (rho stays what the continuity equation
+     would have carried with the new masses); the wall rest length and stiffness factors go to
+     PlantCell::WallModel; with the isotropic thickness law the slab thickness of the fluid model
+     follows T/T0 = (A/A0)^(1/2) at every check (rho ~ 1/T rescaled with it);
+   - reporting (PlantCell::StageReport): a row of stage metrics per stage to the file, the log
+     and the global array.
+   Every wall ring carries the pair style's background pressure on its outside (a force
+   P T |x_{k+1} - x_{k-1}|/2 on wall particle k along the inward polygon normal): the ambient
+   pressure that keeps the fluid's absolute pressure positive (no tensile clumping when the
+   turgor falls to zero) while the wall carries only the gauge turgor, which the rows report.
+   With virial_correction (default with wall rings) the fix sets, at every check, the pair
+   style's kernel-gradient factor of every cell to kappa = A / sum_i V_i G_i
+   (plantcell_gradient.h), so that the SPH fluid transmits its whole pressure to the wall.
+   With cell_rate v_name every cell (molecule ID) dries at its own rate r_c, taken once from an
+   atom-style variable: the cell follows its own moisture x_c = 1 - r_c (1 - x).
+   The default laws are calibrated on the seven-cell scene (doc page: Calibration).
 ------------------------------------------------------------------------- */
 
 #include "fix_plantcell_drying.h"
@@ -38,29 +39,28 @@
 #include "bond.h"
 #include "bond_hybrid.h"
 #include "comm.h"
-#include "compute_plantcell_cell.h"
+#include "compute.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_plantcell_fn.h"
 #include "force.h"
 #include "group.h"
 #include "input.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "pair.h"
 #include "plantcell_compat.h"
 #include "plantcell_gradient.h"
 #include "plantcell_kernel.h"
 #include "plantcell_model.h"
 #include "plantcell_rhosum.h"
+#include "plantcell_rings.h"
+#include "plantcell_virials.h"
 #include "timer.h"
 #include "update.h"
 #include "variable.h"
 
 #include <cmath>
 #include <cstring>
-#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -73,33 +73,36 @@ std::string joined(const std::vector<double> &values)
   for (double v : values) s += (s.empty() ? "" : " ") + fmt::format("{}", v);
   return s;
 }
-// calibrated on the seven-cell scene against the seed's Table 2 (doc fix_plantcell_drying)
+// calibrated on the seven-cell scene against the published seven-cell drying table (doc page
+// fix plantcell/drying, Calibration)
 constexpr double DEFAULT_SOLIDS = 0.48, DEFAULT_CONTRACTION = 0.16;
-// version of the restart record (1: no per-cell rates, 19-column rows)
-constexpr int RESTART_FORMAT = 2;
+// version of the restart record (1: no per-cell rates; 2: the thickness and the kernel kept by
+// the fix; 3: the fluid model owns them, rows carry their column count)
+constexpr int RESTART_FORMAT = 3;
 enum CommStage { COMM_MASS, COMM_RHO };
-const char *const COLUMN_NAMES[FixPlantCellDrying::NCOLUMNS] = {
-    "stage",       "x",         "A/A0",    "D/D0",        "P/P0",     "R/R0",          "elongation",
-    "compactness", "turgor",    "density", "consistency", "leaks",    "dmin/spacing",  "neigh_max",
-    "mass/m0",     "thickness", "steps",   "converged",   "walltime", "neighbour_load"};
+
+// the keywords' settings before the stage control exists
+struct Settings {
+  std::vector<double> schedule{1.0, 0.8, 0.6, 0.4, 0.2};
+  double ke_tol = 1e-3, area_tol = 1e-5;
+  bigint max_steps = 50000;
+  int ramp = 20;
+};
 }    // namespace
 
 /* ----------------------------------------------------------------------
    fix ID group plantcell/drying cell CELL_ID [schedule x1 x2 ...] [solids S]
-       [thickness plane|isotropic] [contraction C] [stiffening K] [kernel NAME] [every N]
-       [ke_tol F] [area_tol F] [max_steps N] [ramp M] [ambient P] [virial_correction yes|no]
+       [thickness plane|isotropic] [contraction C] [stiffening K] [every N]
+       [ke_tol F] [area_tol F] [max_steps N] [ramp M] [virial_correction yes|no]
        [cell_rate v_NAME] [file NAME]
 ------------------------------------------------------------------------- */
 
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), schedule({1.0, 0.8, 0.6, 0.4, 0.2}), solids(DEFAULT_SOLIDS),
-    thickness_law(ThicknessLaw::PLANE_STRAIN), contraction(DEFAULT_CONTRACTION), stiffening(0.0),
-    kernel(KernelKind::CUBIC), kernel_given(false), ambient_given(false), ke_tol(1e-3),
-    area_tol(1e-5), max_steps(50000), ramp(20), ambient(0.0), virial_correction(0),
-    virial_given(false), fp(nullptr), stage(0), x_applied(1.0), ramp_step(0), stage_start(-1),
-    have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0), ref_roundness(0.0),
-    fresh_mass(0.0), fresh_thickness(0.0), thickness(0.0), convergence(1e-3, 1e-4), cell(nullptr),
-    fluid(nullptr), list(nullptr), stopped_run(false), rates_evaluated(false),
+    Fix(lmp, narg, arg), solids(DEFAULT_SOLIDS), thickness_law(ThicknessLaw::PLANE_STRAIN),
+    contraction(DEFAULT_CONTRACTION), stiffening(0.0), virial_correction(0), virial_given(false), control({1.0}, 1, 1, 1e-3, 1e-5), x_applied(1.0),
+    stage_start(-1), have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0),
+    ref_roundness(0.0), fresh_mass(0.0), thickness_ratio(1.0), cell(nullptr), fluid(nullptr),
+    list(nullptr), ambient(0.0), stopped_run(false), rates_evaluated(false),
     stage_wall_start(0.0), comm_stage(COMM_MASS)
 {
   if (narg < 5 || strcmp(arg[3], "cell") != 0)
@@ -108,6 +111,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
                "plantcell/drying cell CELL_ID keyword value ...'");
   cell_id = arg[4];
   std::string file;
+  Settings set;
   nevery = 100;
   int iarg = 5;
   auto value = [&](const char *what) {
@@ -117,19 +121,19 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (key == "schedule") {
-      schedule.clear();
+      set.schedule.clear();
       iarg++;
       while (iarg < narg && utils::is_double(arg[iarg]))
-        schedule.push_back(utils::numeric(FLERR, arg[iarg++], false, lmp));
-      const int bad = invalid_schedule_entry(schedule);
-      if (schedule.empty())
+        set.schedule.push_back(utils::numeric(FLERR, arg[iarg++], false, lmp));
+      const int bad = invalid_schedule_entry(set.schedule);
+      if (set.schedule.empty())
         error->all(FLERR, "Fix plantcell/drying: schedule needs at least one moisture x = X/X0");
       if (bad >= 0)
         error->all(FLERR,
                    "Fix plantcell/drying: schedule entry {} (x = {}) must lie in (0, 1] "
                    "and below the entry before it: the schedule is a strictly decreasing list "
                    "of X/X0",
-                   bad + 1, schedule[bad]);
+                   bad + 1, set.schedule[bad]);
       continue;
     } else if (key == "solids") {
       solids = utils::numeric(FLERR, value("solids"), false, lmp);
@@ -153,34 +157,24 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
       stiffening = utils::numeric(FLERR, value("stiffening"), false, lmp);
       if (stiffening < 0.0)
         error->all(FLERR, "Fix plantcell/drying: wall stiffening {} must be >= 0", stiffening);
-    } else if (key == "kernel") {
-      kernel_given = true;
-      if (!kernel_from_name(value("kernel"), kernel))
-        error->all(FLERR, "Fix plantcell/drying: unknown kernel '{}' (cubic, wendland or lucy)",
-                   arg[iarg + 1]);
     } else if (key == "every") {
       nevery = utils::inumeric(FLERR, value("every"), false, lmp);
       if (nevery <= 0) error->all(FLERR, "Fix plantcell/drying: every {} must be > 0", nevery);
     } else if (key == "ke_tol") {
-      ke_tol = utils::numeric(FLERR, value("ke_tol"), false, lmp);
-      if (ke_tol <= 0.0 || ke_tol >= 1.0)
-        error->all(FLERR, "Fix plantcell/drying: ke_tol {} must be in (0, 1)", ke_tol);
+      set.ke_tol = utils::numeric(FLERR, value("ke_tol"), false, lmp);
+      if (set.ke_tol <= 0.0 || set.ke_tol >= 1.0)
+        error->all(FLERR, "Fix plantcell/drying: ke_tol {} must be in (0, 1)", set.ke_tol);
     } else if (key == "area_tol") {
-      area_tol = utils::numeric(FLERR, value("area_tol"), false, lmp);
-      if (area_tol <= 0.0)
-        error->all(FLERR, "Fix plantcell/drying: area_tol {} must be > 0", area_tol);
+      set.area_tol = utils::numeric(FLERR, value("area_tol"), false, lmp);
+      if (set.area_tol <= 0.0)
+        error->all(FLERR, "Fix plantcell/drying: area_tol {} must be > 0", set.area_tol);
     } else if (key == "max_steps") {
-      max_steps = utils::bnumeric(FLERR, value("max_steps"), false, lmp);
-      if (max_steps <= 0)
-        error->all(FLERR, "Fix plantcell/drying: max_steps {} must be > 0", max_steps);
+      set.max_steps = utils::bnumeric(FLERR, value("max_steps"), false, lmp);
+      if (set.max_steps <= 0)
+        error->all(FLERR, "Fix plantcell/drying: max_steps {} must be > 0", set.max_steps);
     } else if (key == "ramp") {
-      ramp = utils::inumeric(FLERR, value("ramp"), false, lmp);
-      if (ramp <= 0) error->all(FLERR, "Fix plantcell/drying: ramp {} must be > 0", ramp);
-    } else if (key == "ambient") {
-      ambient_given = true;
-      ambient = utils::numeric(FLERR, value("ambient"), false, lmp);
-      if (ambient < 0.0)
-        error->all(FLERR, "Fix plantcell/drying: ambient pressure {} must be >= 0", ambient);
+      set.ramp = utils::inumeric(FLERR, value("ramp"), false, lmp);
+      if (set.ramp <= 0) error->all(FLERR, "Fix plantcell/drying: ramp {} must be > 0", set.ramp);
     } else if (key == "virial_correction") {
       const std::string flag = value("virial_correction");
       virial_given = true;
@@ -205,71 +199,38 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     iarg += 2;
   }
   // the wall rest length must stay positive at the driest stage
-  if (rest_length_factor(schedule.back(), contraction) <= 0.0)
+  if (rest_length_factor(set.schedule.back(), contraction) <= 0.0)
     error->all(FLERR, "Fix plantcell/drying: contraction {} leaves no wall at x = {}", contraction,
-               schedule.back());
-  if (max_steps <= (bigint) ramp * nevery)
+               set.schedule.back());
+  if (set.max_steps <= (bigint) set.ramp * nevery)
     error->all(FLERR,
                "Fix plantcell/drying: max_steps {} leaves no relaxation after the ramp of "
                "{} increments every {} steps",
-               max_steps, ramp, nevery);
-  convergence = StageConvergence(ke_tol, area_tol);
+               set.max_steps, set.ramp, nevery);
+  control = StageControl(set.schedule, set.ramp, set.max_steps, set.ke_tol, set.area_tol);
 
   vector_flag = 1;
-  size_vector = NCOLUMNS;
+  size_vector = StageCol::COUNT;
   array_flag = 1;
-  size_array_rows = (int) schedule.size();
-  size_array_cols = NCOLUMNS;
+  size_array_rows = (int) set.schedule.size();
+  size_array_cols = StageCol::COUNT;
   global_freq = 1;
   extvector = extarray = 0;
   restart_global = 1;
   comm_forward = 1;
   dynamic_group_allow = 0;
 
-  if (!file.empty() && comm->me == 0) {
-    fp = fopen(file.c_str(), "w");
-    if (!fp)
-      PlantCellCompat::error_one(lmp, FLERR,
-                                 fmt::format("Fix plantcell/drying: cannot open file {}", file));
-    write_header();
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
-FixPlantCellDrying::~FixPlantCellDrying()
-{
-  if (fp) fclose(fp);
+  if (!file.empty() && comm->me == 0 && !report.open(file, id))
+    PlantCellCompat::error_one(lmp, FLERR,
+                               fmt::format("Fix plantcell/drying: cannot open file {}", file));
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixPlantCellDrying::setmask()
 {
-  // PRE_FORCE only for setup_pre_force: the factors of the setup forces (pre_force is empty).
-  // The ambient load and the correction default to the pair style's, known at init: the
-  // callbacks are registered always and return at once when a run needs neither
-  return END_OF_STEP | POST_FORCE | POST_NEIGHBOR | PRE_FORCE;
-}
-
-/* ----------------------------------------------------------------------
-   the ring links of the ambient load and the ring areas, after every re-neighbouring (atoms
-   have moved between ranks and their local indices changed)
-------------------------------------------------------------------------- */
-
-void FixPlantCellDrying::setup_post_neighbor()
-{
-  post_neighbor();
-}
-
-void FixPlantCellDrying::post_neighbor()
-{
-  ring_links.clear();
-  if (!rings_needed()) return;
-  for (int i = 0; i < atom->nlocal; i++) {
-    int prev, next;
-    if (ring_neighbours(i, prev, next)) ring_links.push_back({i, prev, next});
-  }
+  // PRE_FORCE only for setup_pre_force: the factors of the setup forces (pre_force is empty)
+  return END_OF_STEP | POST_FORCE | PRE_FORCE;
 }
 
 /* ----------------------------------------------------------------------
@@ -280,8 +241,8 @@ void FixPlantCellDrying::post_neighbor()
 
 void FixPlantCellDrying::setup_pre_force(int)
 {
-  if (stage >= (int) schedule.size() || !virial_correction) return;
-  measure_rings();
+  if (control.done() || !virial_correction) return;
+  cell->measure_rings();
   update_gradient_factors(true);
 }
 
@@ -291,25 +252,20 @@ void FixPlantCellDrying::init()
 {
   const int icompute = modify->find_compute(cell_id);
   if (icompute < 0) error->all(FLERR, "Fix plantcell/drying: compute {} does not exist", cell_id);
-  cell = modify->compute[icompute];
-  if (!dynamic_cast<ComputePlantCellCell *>(cell))
+  cell = dynamic_cast<CellMetrics *>(modify->compute[icompute]);
+  if (!cell)
     error->all(FLERR, "Fix plantcell/drying: compute {} is style {}, not plantcell/cell", cell_id,
-               cell->style);
+               modify->compute[icompute]->style);
 
-  // the pair style itself or a unique plantcell/sph sub-style of pair hybrid
-  fluid = dynamic_cast<FluidModel *>(force->pair);
-  if (!fluid && force->pair)
-    fluid = dynamic_cast<FluidModel *>(force->pair_match("plantcell/sph", 1));
+  fluid = find_fluid_model(lmp);
   if (!fluid)
     error->all(FLERR,
                "Fix plantcell/drying requires pair_style plantcell/sph (also as a hybrid "
                "sub-style)");
-  // defaults that follow the pair style: its kernel for the summation density; with wall rings
-  // (bonds and cell IDs) the EOS background as the pressure outside the rings and the virial
-  // correction, so that the wall carries the gauge turgor (the calibrated drying physics)
+  // with wall rings (bonds and cell IDs) the pair's background is the pressure outside the
+  // rings, and the virial correction is on by default, so that the wall carries the gauge turgor
   const bool have_rings = atom->molecular != Atom::ATOMIC && atom->molecule_flag;
-  if (!kernel_given) kernel = fluid->kernel_kind();
-  if (!ambient_given) ambient = have_rings ? fluid->background_pressure() : 0.0;
+  ambient = have_rings ? fluid->background_pressure() : 0.0;
   if (!virial_given) virial_correction = have_rings ? 1 : 0;
 
   walls.clear();
@@ -369,11 +325,6 @@ void FixPlantCellDrying::init()
                cell_rates.empty() ? "without" : "with");
   if (rate_variable.empty()) cell_rates.clear();
 
-  if (ambient > 0.0 && !atom->molecular)
-    error->all(FLERR,
-               "Fix plantcell/drying: ambient pressure {} needs the wall rings' bonds "
-               "(a molecular atom style)",
-               ambient);
   if (virial_correction && !have_rings)
     error->all(FLERR,
                "Fix plantcell/drying: virial_correction needs the wall rings' bonds and "
@@ -393,8 +344,7 @@ void FixPlantCellDrying::init()
                                 PlantCellCompat::ListKind::FULL_OCCASIONAL, list_cutoff);
 
   // the styles carry the state of x_applied (also when they were re-defined after read_restart)
-  if (fresh_thickness == 0.0) fresh_thickness = thickness = fluid->slab_thickness();
-  fluid->set_slab_thickness(thickness);
+  fluid->set_slab_thickness(fluid->given_thickness() * thickness_ratio);
   apply_wall_laws();
 }
 
@@ -413,7 +363,7 @@ void FixPlantCellDrying::init_list(int, NeighList *ptr)
 void FixPlantCellDrying::setup(int)
 {
   stage_wall_start = MPI_Wtime();
-  if (stage >= (int) schedule.size()) return;
+  if (control.done()) return;
   if (!rate_variable.empty() && !rates_evaluated) evaluate_cell_rates();
   if (fresh_mass == 0.0) {
     fresh_mass = group_mass();
@@ -421,53 +371,36 @@ void FixPlantCellDrying::setup(int)
       utils::logmesg(lmp,
                      "Fix plantcell/drying: {} stages, x = {}; fresh group mass {:.10g}, "
                      "slab thickness {}\n",
-                     schedule.size(), joined(schedule), fresh_mass, fresh_thickness);
+                     control.schedule().size(), joined(control.schedule()), fresh_mass,
+                     fluid->given_thickness());
   }
+  // the masses must fill the cells at the slab thickness of the fluid model: a scene built for
+  // another thickness would give every pressure and wall force wrong
+  const double fill = measure()[CellCol::FLUID_FILL];
+  if (fill > 0.0 && !(fill > 0.5 && fill < 1.5))
+    error->all(FLERR,
+               "Fix plantcell/drying: the fluid particles' volume sum m/(rho T) is {:.4g} "
+               "times the cell area x slab thickness T = {} (expected about 1): the masses "
+               "were made for another slab thickness than pair_style plantcell/sph's",
+               fill, fluid->slab_thickness());
   // without a fresh stage (x = 1) in the schedule the input state is the reference
-  if (!have_reference && schedule[0] < 1.0) {
-    const std::vector<double> m = metrics();
-    ref_area = m[ComputePlantCellCell::AREA];
-    ref_diameter = m[ComputePlantCellCell::DIAMETER];
-    ref_perimeter = m[ComputePlantCellCell::PERIMETER];
-    ref_roundness = m[ComputePlantCellCell::ROUNDNESS];
+  if (!have_reference && control.schedule()[0] < 1.0) {
+    const double *m = measure();
+    ref_area = m[CellCol::AREA];
+    ref_diameter = m[CellCol::DIAMETER];
+    ref_perimeter = m[CellCol::PERIMETER];
+    ref_roundness = m[CellCol::ROUNDNESS];
     have_reference = true;
   }
   if (stage_start < 0) {
     stage_start = update->ntimestep;
-    convergence.start();
+    control.start_stage();
     ramp_on();
   }
   if (ambient > 0.0) {
-    measure_rings();
+    cell->measure_rings();
     post_force(0);
   }
-}
-
-/* ----------------------------------------------------------------------
-   ring neighbours (local or ghost indices, closest images) of wall particle i: its two 1-2
-   partners, ordered by the ring order (consecutive IDs, the last joined to the first); false if
-   i is not a ring particle
-------------------------------------------------------------------------- */
-
-bool FixPlantCellDrying::ring_neighbours(int i, int &prev, int &next) const
-{
-  if (atom->nspecial[i][0] != 2) return false;
-  const tagint a = atom->special[i][0], b = atom->special[i][1];
-  tagint lo = MIN(a, b), hi = MAX(a, b);
-  const tagint tag = atom->tag[i];
-  // inside the ID range of its ring: (tag - 1, tag + 1); at the ends the closing bond reverses
-  if (!(lo == tag - 1 && hi == tag + 1)) std::swap(lo, hi);
-  prev = atom->map(lo);
-  next = atom->map(hi);
-  if (prev < 0 || next < 0)
-    PlantCellCompat::error_one(
-        lmp, FLERR,
-        fmt::format("Fix plantcell/drying: ring neighbour {} or {} of wall atom {} is not "
-                    "available on this rank; increase the communication cutoff",
-                    lo, hi, tag));
-  prev = domain->closest_image(i, prev);
-  next = domain->closest_image(i, next);
-  return true;
 }
 
 /* ----------------------------------------------------------------------
@@ -493,6 +426,7 @@ tagint FixPlantCellDrying::max_molecule() const
 
 void FixPlantCellDrying::evaluate_cell_rates()
 {
+  const std::vector<double> &schedule = control.schedule();
   const int nlocal = atom->nlocal;
   std::vector<double> value(nlocal + 1, 0.0);
   modify->clearstep_compute();
@@ -563,55 +497,29 @@ double FixPlantCellDrying::moisture_of_cell(double x, tagint m) const
 }
 
 /* ----------------------------------------------------------------------
-   sense and area of every ring from its signed shoelace area (unwrapped coordinates)
+   the pair's gradient factor of every cell: kappa = A / sum_i V_i G_i (the ring areas of the
+   compute's last measurement)
 ------------------------------------------------------------------------- */
 
-void FixPlantCellDrying::measure_rings()
+void FixPlantCellDrying::update_gradient_factors(bool report_range)
 {
-  const tagint *mol = atom->molecule;
-  const tagint maxmol = max_molecule();
-  std::vector<double> local(maxmol + 1, 0.0);
-  ring_sense.assign(maxmol + 1, 0.0);
-  const double *const *x = atom->x;
-  for (const RingLink &link : ring_links) {
-    const int i = link.atom;
-    double xu[3];
-    domain->unmap(x[i], atom->image[i], xu);
-    const double dx = x[link.next][0] - x[i][0], dy = x[link.next][1] - x[i][1];
-    local[mol[i]] += xu[0] * dy - xu[1] * dx;
-  }
-  MPI_Allreduce(local.data(), ring_sense.data(), maxmol + 1, MPI_DOUBLE, MPI_SUM, world);
-  ring_area.resize(maxmol + 1);
-  for (tagint m = 0; m <= maxmol; m++) {
-    double &sense = ring_sense[m];
-    ring_area[m] = 0.5 * std::fabs(sense);
-    sense = sense > 0.0 ? 1.0 : (sense < 0.0 ? -1.0 : 0.0);
-  }
-}
-
-/* ----------------------------------------------------------------------
-   the pair's gradient factor of every cell: kappa = A / sum_i V_i G_i (ring areas measured)
-------------------------------------------------------------------------- */
-
-void FixPlantCellDrying::update_gradient_factors(bool report)
-{
-  std::vector<double> volumes(ring_area.size(), 0.0), factors(ring_area.size(), 1.0);
-  fluid->virial_volumes(volumes);
+  const std::vector<double> &area = cell->signed_areas();
+  std::vector<double> volumes(area.size(), 0.0), factors(area.size(), 1.0);
+  cell_virial_volumes(lmp, *fluid, volumes);
   double lo = HUGE_VAL, hi = -HUGE_VAL;
   for (size_t m = 0; m < factors.size(); m++) {
+    const double a = std::fabs(area[m]);
     // quantised to 2^-30: the areas and volumes are reduced over the ranks in a rank-dependent
     // order, and their last-bit differences, fed back through the forces, would make the stage
-    // rows depend on the number of ranks (by up to 6e-6 over a capped schedule)
-    factors[m] = std::ldexp(std::round(std::ldexp(virial_normalisation(ring_area[m], volumes[m]),
-                                                  30)),
-                            -30);
-    if (ring_area[m] > 0.0) {
+    // rows depend on the number of ranks
+    factors[m] = std::ldexp(std::round(std::ldexp(virial_normalisation(a, volumes[m]), 30)), -30);
+    if (a > 0.0) {
       lo = MIN(lo, factors[m]);
       hi = MAX(hi, factors[m]);
     }
   }
   fluid->set_gradient_factors(factors);
-  if (report && comm->me == 0 && lo <= hi)
+  if (report_range && comm->me == 0 && lo <= hi)
     utils::logmesg(lmp,
                    "Fix plantcell/drying: virial correction: kernel gradients of each cell x "
                    "A / sum V G = {:.6f} to {:.6f}\n",
@@ -626,13 +534,16 @@ void FixPlantCellDrying::update_gradient_factors(bool report)
 void FixPlantCellDrying::post_force(int)
 {
   if (ambient <= 0.0) return;
-  const double load = 0.5 * ambient * thickness;
+  const double load = 0.5 * ambient * fluid->slab_thickness();
   const double *const *x = atom->x;
   double **f = atom->f;
   const tagint *mol = atom->molecule;
-  for (const RingLink &link : ring_links) {
+  const std::vector<double> &area = cell->signed_areas();
+  for (const RingTopology::Link &link : cell->rings().links()) {
     const int i = link.atom;
-    const double sense = ring_sense[mol[i]];
+    const tagint m = mol[i];
+    const double sense =
+        m < (tagint) area.size() ? (area[m] > 0.0 ? 1.0 : (area[m] < 0.0 ? -1.0 : 0.0)) : 0.0;
     const double dx = x[link.next][0] - x[link.prev][0], dy = x[link.next][1] - x[link.prev][1];
     // counter-clockwise ring: (dy, -dx) points outwards
     f[i][0] -= sense * load * dy;
@@ -641,52 +552,66 @@ void FixPlantCellDrying::post_force(int)
 }
 
 /* ----------------------------------------------------------------------
-   x of the stage before the current one (1 before the first)
-------------------------------------------------------------------------- */
-
-double FixPlantCellDrying::stage_x_from() const
-{
-  return stage > 0 ? schedule[stage - 1] : 1.0;
-}
-
-/* ----------------------------------------------------------------------
-   the next increment of x towards the stage's x: a stage's change of x is applied in `ramp`
-   equal increments at successive checks, so that the fluid tension each one causes (K times
-   the density change) stays small; the stage's relaxation is tracked after the last one
+   the next increment of x towards the stage's x (StageControl)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellDrying::ramp_on()
 {
-  const double from = stage_x_from(), to = schedule[stage];
-  if (ramp_step >= ramp || from == to) {
-    ramp_step = ramp;
-    return;
-  }
-  ramp_step++;
-  apply_stage(ramp_step == ramp ? to : from + (to - from) * ramp_step / ramp);
-  convergence.start();
+  double x;
+  if (control.next_increment(x)) apply_stage(x);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixPlantCellDrying::end_of_step()
 {
-  if (stage >= (int) schedule.size()) return;
-  if (virial_correction) {
-    // the cells change shape: the fluid follows its wall
-    measure_rings();
-    update_gradient_factors(false);
-  }
-  const std::vector<double> m = metrics();
-  const double area = m[ComputePlantCellCell::AREA];
+  if (control.done()) return;
+  const double *m = measure();
+  // the cells change shape: the fluid follows its wall
+  if (virial_correction) update_gradient_factors(false);
+  const double area = m[CellCol::AREA];
   if (thickness_law == ThicknessLaw::ISOTROPIC && have_reference && x_applied < 1.0)
-    set_thickness(fresh_thickness * thickness_ratio(thickness_law, area / ref_area));
-  if (ramp_step < ramp) {
+    set_thickness(fluid->given_thickness() * PlantCell::thickness_ratio(thickness_law, area / ref_area));
+  if (control.ramping()) {
     ramp_on();
     return;
   }
-  const bool converged = convergence.update(kinetic_energy(), area);
-  if (converged || update->ntimestep - stage_start >= max_steps) finish_stage(converged);
+  const double ke = kinetic_energy();
+  if (!std::isfinite(ke))
+    error->all(FLERR, "Fix plantcell/drying: stage {} (x = {}): the kinetic energy is {}",
+               control.stage() + 1, control.schedule()[control.stage()], ke);
+  const StageControl::Outcome outcome =
+      control.check(update->ntimestep - stage_start, ke, area);
+  if (outcome != StageControl::RELAXING) finish_stage(outcome == StageControl::CONVERGED);
+}
+
+/* ----------------------------------------------------------------------
+   the compute's cluster values at this step; a non-finite metric stops the run
+------------------------------------------------------------------------- */
+
+const double *FixPlantCellDrying::measure()
+{
+  cell->evaluate();
+  const double *m = cell->reduced();
+  check_finite(m, "check");
+  return m;
+}
+
+void FixPlantCellDrying::check_finite(const double *m, const char *where)
+{
+  for (int k = 0; k < CellCol::COUNT; k++) {
+    if (std::isfinite(m[k])) continue;
+    // the first cell whose row holds it
+    int bad_cell = 0;
+    for (int c = 0; c < cell->cell_count() && !bad_cell; c++)
+      if (!std::isfinite(cell->cell_row(c)[k])) bad_cell = c + 1;
+    error->all(FLERR,
+               "Fix plantcell/drying: stage {} (x = {}) {} at step {}: {} of cell {} is {}; the "
+               "run has left the model's range (check the inputs' magnitudes and the time-step "
+               "limits)",
+               control.stage() + 1, control.schedule()[MIN(control.stage(), (int) control.schedule().size() - 1)],
+               where, update->ntimestep, CELL_COLUMNS[k].info.name, bad_cell, m[k]);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -695,76 +620,27 @@ void FixPlantCellDrying::end_of_step()
 
 void FixPlantCellDrying::finish_stage(bool converged)
 {
-  const std::vector<double> m = metrics();
-  using C = ComputePlantCellCell;
-  if (!have_reference) {
-    ref_area = m[C::AREA];
-    ref_diameter = m[C::DIAMETER];
-    ref_perimeter = m[C::PERIMETER];
-    ref_roundness = m[C::ROUNDNESS];
-    have_reference = true;
-  }
-  const bigint steps = update->ntimestep - stage_start;
-  // mean spacing of the group's particles now: cell area per particle
-  const double ngroup = (double) group->count(igroup);
-  const double spacing = ngroup > 0 ? std::sqrt(m[C::AREA] * m[C::NCELLS] / ngroup) : 0.0;
-  const double dmin = min_pair_distance();
+  StageReport::Row row;
+  fill_row(converged, row);
+  report.add(row);
 
-  double row[NCOLUMNS];
-  row[STAGE] = stage + 1;
-  row[MOISTURE] = schedule[stage];
-  row[AREA_RATIO] = m[C::AREA] / ref_area;
-  row[DIAMETER_RATIO] = m[C::DIAMETER] / ref_diameter;
-  row[PERIMETER_RATIO] = m[C::PERIMETER] / ref_perimeter;
-  row[ROUNDNESS_RATIO] = m[C::ROUNDNESS] / ref_roundness;
-  row[ELONGATION] = m[C::ELONGATION];
-  row[COMPACTNESS] = m[C::COMPACTNESS];
-  // the wall carries the gauge turgor: the fluid pressure less the ambient pressure outside
-  const double turgor = m[C::PRESSURE] - ambient;
-  const double force_theory = turgor * 0.5 * m[C::DIAMETER] * thickness;
-  row[TURGOR] = turgor;
-  row[DENSITY] = m[C::DENSITY];
-  row[CONSISTENCY] = ambient == 0.0
-      ? m[C::CONSISTENCY]
-      : (force_theory != 0.0 ? (m[C::BOND_FORCE] - force_theory) / force_theory : 0.0);
-  row[LEAKS] = m[C::LEAKS_TOTAL];
-  row[MIN_DISTANCE] = spacing > 0.0 ? dmin / spacing : 0.0;
-  row[NEIGH_MAX] = m[C::NEIGH_MAX];
-  row[MASS_RATIO] = group_mass() / fresh_mass;
-  row[THICKNESS] = thickness;
-  row[STEPS] = (double) steps;
-  row[CONVERGED] = converged ? 1.0 : 0.0;
-  row[WALL_TIME] = MPI_Wtime() - stage_wall_start;
-  // the share of the wall tension that the neighbouring cells' adhesion carries: the static
-  // balance of a cell in a cluster is consistency = neighbour_load, of a lone cell 0
-  // (+ 0.0: no -0 in the rows when the load is 0 and the turgor negative)
-  row[NEIGHBOUR_LOAD] = force_theory != 0.0 ? neighbour_tension() / force_theory + 0.0 : 0.0;
-  rows.insert(rows.end(), row, row + NCOLUMNS);
-  write_row(row);
-
+  const int stage = control.stage();
+  const double x = control.schedule()[stage];
   if (comm->me == 0) {
-    utils::logmesg(lmp,
-                   "Drying stage {}/{} x = {}: {} after {} steps ({:.3g} s): A/A0 {:.5f} D/D0 "
-                   "{:.5f} P/P0 {:.5f} R/R0 {:.5f} turgor {:.4g} consistency {:.4g} leaks {} "
-                   "dmin/spacing {:.3f}\n",
-                   stage + 1, schedule.size(), schedule[stage],
-                   converged ? "converged" : "step cap", steps, row[WALL_TIME], row[AREA_RATIO],
-                   row[DIAMETER_RATIO], row[PERIMETER_RATIO], row[ROUNDNESS_RATIO], row[TURGOR],
-                   row[CONSISTENCY], row[LEAKS], row[MIN_DISTANCE]);
+    utils::logmesg(lmp, report.progress(row, (int) control.schedule().size()));
     if (!converged)
       error->warning(FLERR,
                      "Fix plantcell/drying: stage {} (x = {}) hit the step cap {} before "
                      "converging (kinetic energy {:.3g} of its stage peak {:.3g})",
-                     stage + 1, schedule[stage], max_steps, kinetic_energy(), convergence.peak());
+                     stage + 1, x, row[StageCol::STEPS], kinetic_energy(),
+                     control.peak_kinetic_energy());
   } else if (!converged)
     kinetic_energy();    // collective
 
-  stage++;
+  control.next_stage();
   stage_start = update->ntimestep;
   stage_wall_start = MPI_Wtime();
-  convergence.start();
-  ramp_step = 0;
-  if (stage < (int) schedule.size()) {
+  if (!control.done()) {
     ramp_on();
   } else {
     // end the run as fix halt does; post_run() restores the user's time limit
@@ -772,6 +648,64 @@ void FixPlantCellDrying::finish_stage(bool converged)
     stopped_run = true;
     if (comm->me == 0) utils::logmesg(lmp, "Fix plantcell/drying: schedule done, run ends\n");
   }
+}
+
+/* ----------------------------------------------------------------------
+   the row of the stage just finished
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::fill_row(bool converged, StageReport::Row &row)
+{
+  const double *m = measure();
+  if (!have_reference) {
+    ref_area = m[CellCol::AREA];
+    ref_diameter = m[CellCol::DIAMETER];
+    ref_perimeter = m[CellCol::PERIMETER];
+    ref_roundness = m[CellCol::ROUNDNESS];
+    have_reference = true;
+  }
+  const bigint steps = update->ntimestep - stage_start;
+  const double thickness = fluid->slab_thickness();
+  // mean spacing of the group's particles now: cell area per particle
+  const double ngroup = (double) group->count(igroup);
+  const double spacing = ngroup > 0 ? std::sqrt(m[CellCol::AREA] * m[CellCol::RING] / ngroup) : 0.0;
+  const double dmin = min_pair_distance();
+
+  using S = StageCol;
+  row[S::STAGE] = control.stage() + 1;
+  row[S::MOISTURE] = control.schedule()[control.stage()];
+  row[S::AREA_RATIO] = m[CellCol::AREA] / ref_area;
+  row[S::DIAMETER_RATIO] = m[CellCol::DIAMETER] / ref_diameter;
+  row[S::PERIMETER_RATIO] = m[CellCol::PERIMETER] / ref_perimeter;
+  row[S::ROUNDNESS_RATIO] = m[CellCol::ROUNDNESS] / ref_roundness;
+  row[S::ELONGATION] = m[CellCol::ELONGATION];
+  row[S::COMPACTNESS] = m[CellCol::COMPACTNESS];
+  // the wall carries the gauge turgor: the fluid pressure less the ambient pressure outside
+  const double turgor = m[CellCol::PRESSURE] - ambient;
+  const double force_theory = turgor * 0.5 * m[CellCol::DIAMETER] * thickness;
+  row[S::TURGOR] = turgor;
+  row[S::DENSITY] = m[CellCol::DENSITY];
+  row[S::CONSISTENCY] = ambient == 0.0
+      ? m[CellCol::CONSISTENCY]
+      : (force_theory != 0.0 ? (m[CellCol::BOND_FORCE] - force_theory) / force_theory : 0.0);
+  row[S::LEAKS] = m[CellCol::LEAKS];
+  row[S::MIN_DISTANCE] = spacing > 0.0 ? dmin / spacing : 0.0;
+  row[S::NEIGH_MAX] = m[CellCol::NEIGH_MAX];
+  row[S::MASS_RATIO] = group_mass() / fresh_mass;
+  row[S::THICKNESS] = thickness;
+  row[S::STEPS] = (double) steps;
+  row[S::CONVERGED] = converged ? 1.0 : 0.0;
+  row[S::WALL_TIME] = MPI_Wtime() - stage_wall_start;
+  // the share of the wall tension that the neighboring cells' forces carry: the static
+  // balance of a cell in a cluster is consistency = neighbor_load, of a lone cell 0
+  // (+ 0.0: no -0 in the rows when the load is 0 and the turgor negative)
+  row[S::NEIGHBOR_LOAD] = force_theory != 0.0 ? neighbor_tension() / force_theory + 0.0 : 0.0;
+  for (int c = 0; c < S::COUNT; c++)
+    if (!std::isfinite(row[c]))
+      error->all(FLERR,
+                 "Fix plantcell/drying: stage {} (x = {}): its row's {} is {}; the run has left "
+                 "the model's range (check the inputs' magnitudes and the time-step limits)",
+                 control.stage() + 1, row[S::MOISTURE], STAGE_COLUMNS[c].name, row[c]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -822,32 +756,28 @@ void FixPlantCellDrying::apply_stage(double x)
 
   x_applied = x;
   apply_wall_laws();
-  // the neighbourhoods change as the cells shrink
+  // the neighborhoods change as the cells shrink
   for (int ifix = 0; ifix < modify->nfix; ifix++)
-    if (auto fn = dynamic_cast<FixPlantCellFN *>(modify->fix[ifix])) fn->request_rebuild();
+    if (auto fn = dynamic_cast<NeighborProvider *>(modify->fix[ifix])) fn->request_rebuild();
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the wall factors of x_applied (the wall stiffness follows the slab thickness of the fluid
+   model by itself)
+------------------------------------------------------------------------- */
 
 void FixPlantCellDrying::apply_wall_laws()
 {
-  auto rest_at = [&](double x) {
-    return rest_length_factor(x, contraction);
-  };
-  // the wall is a slab of thickness T too: its stretching stiffness scales with T/T0
-  auto stiffness_at = [&](double x) {
-    return stiffness_factor(x, stiffening) * thickness / fresh_thickness;
-  };
   std::vector<double> cell_rest, cell_stiffness;    // per molecule ID, with cell_rate
   for (size_t m = 0; m < cell_rates.size(); m++) {
     const double x_cell = moisture_of_cell(x_applied, (tagint) m);
-    cell_rest.push_back(rest_at(x_cell));
-    cell_stiffness.push_back(stiffness_at(x_cell));
+    cell_rest.push_back(rest_length_factor(x_cell, contraction));
+    cell_stiffness.push_back(stiffness_factor(x_cell, stiffening));
   }
   for (WallModel *w : walls) {
     if (cell_rates.empty()) {
-      w->set_rest_length_factor(rest_at(x_applied));
-      w->set_stiffness_factor(stiffness_at(x_applied));
+      w->set_rest_length_factor(rest_length_factor(x_applied, contraction));
+      w->set_stiffness_factor(stiffness_factor(x_applied, stiffening));
     } else {
       w->set_rest_length_factors(cell_rest);
       w->set_stiffness_factors(cell_stiffness);
@@ -868,19 +798,19 @@ void FixPlantCellDrying::apply_wall_laws()
 
 void FixPlantCellDrying::set_thickness(double t)
 {
-  if (t == thickness) return;
-  const double factor = thickness / t;
+  const double now = fluid->slab_thickness();
+  if (t == now) return;
+  const double factor = now / t;
   double *rho = atom->rho;
   for (int i = 0; i < atom->nlocal; i++) rho[i] *= factor;
   comm_stage = COMM_RHO;
   PlantCellCompat::forward_comm(comm, this);
   fluid->set_slab_thickness(t);
-  thickness = t;
-  apply_wall_laws();
+  thickness_ratio = t / fluid->given_thickness();
 }
 
 /* ----------------------------------------------------------------------
-   areal summation density of every local atom over the neighbours of its own cell (molecule)
+   areal summation density of every local atom over the neighbors of its own cell (molecule)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellDrying::summation_densities(std::vector<double> &out)
@@ -895,17 +825,18 @@ void FixPlantCellDrying::summation_densities(std::vector<double> &out)
   auto mass_of = [&](int k) {
     return rmass ? rmass[k] : mass[type[k]];
   };
-  with_kernel(kernel, fluid->smoothing_length(), domain->dimension, [&](const auto &w) {
-    for (int ii = 0; ii < list->inum; ii++) {
-      const int i = list->ilist[ii];
-      const tagint moli = mol ? mol[i] : 0;
-      auto same_cell = [&](int j) {
-        return !mol || mol[j] == moli;
-      };
-      out[i] = summation_density(w, i, list->firstneigh[i], list->numneigh[i], NEIGHMASK, x,
-                                 mass_of, same_cell);
-    }
-  });
+  with_kernel(fluid->kernel_kind(), fluid->smoothing_length(), domain->dimension,
+              [&](const auto &w) {
+                for (int ii = 0; ii < list->inum; ii++) {
+                  const int i = list->ilist[ii];
+                  const tagint moli = mol ? mol[i] : 0;
+                  auto same_cell = [&](int j) {
+                    return !mol || mol[j] == moli;
+                  };
+                  out[i] = summation_density(w, i, list->firstneigh[i], list->numneigh[i],
+                                             NEIGHMASK, x, mass_of, same_cell);
+                }
+              });
 }
 
 /* ---------------------------------------------------------------------- */
@@ -962,35 +893,30 @@ double FixPlantCellDrying::min_pair_distance()
   return global < 1e300 ? std::sqrt(global) : 0.0;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the wall tension (force) that the other cells' forces add, averaged over the cells like the
+   compute's columns: the virial of those forces about the cell's centroid over its perimeter
+------------------------------------------------------------------------- */
 
-std::vector<double> FixPlantCellDrying::metrics()
+double FixPlantCellDrying::neighbor_tension()
 {
-  if (cell->invoked_vector != update->ntimestep) cell->compute_vector();
-  return std::vector<double>(cell->vector, cell->vector + cell->size_vector);
-}
-
-// the wall tension (force) that the other cells' forces add, averaged over the cells like the
-// compute's columns: the virial of those forces about the cell's centroid over its perimeter
-double FixPlantCellDrying::neighbour_tension()
-{
-  using C = ComputePlantCellCell;
-  if (!fluid || !atom->molecule_flag) return 0.0;
-  metrics();    // the compute's per-cell table of this step
-  const int ncells = cell->size_array_rows;
+  if (!atom->molecule_flag) return 0.0;
+  const int ncells = cell->cell_count();
   std::vector<double> centroid_xy(2 * (ncells + 1), 0.0), virials(ncells + 1, 0.0);
   for (int c = 0; c < ncells; c++) {
-    centroid_xy[2 * (c + 1)] = cell->array[c][C::CENTROID_X];
-    centroid_xy[2 * (c + 1) + 1] = cell->array[c][C::CENTROID_Y];
+    centroid_xy[2 * (c + 1)] = cell->cell_row(c)[CellCol::CENTROID_X];
+    centroid_xy[2 * (c + 1) + 1] = cell->cell_row(c)[CellCol::CENTROID_Y];
   }
-  fluid->neighbour_virials(centroid_xy, virials);
+  cell_neighbor_virials(lmp, *fluid, centroid_xy, virials);
   double sum = 0.0;
   int nvalid = 0;
-  for (int c = 0; c < ncells; c++)
-    if (cell->array[c][C::NWALL] >= 3.0 && cell->array[c][C::PERIMETER] > 0.0) {
-      sum += virials[c + 1] / cell->array[c][C::PERIMETER];
+  for (int c = 0; c < ncells; c++) {
+    const double *row = cell->cell_row(c);
+    if (row[CellCol::NWALL] >= 3.0 && row[CellCol::PERIMETER] > 0.0) {
+      sum += virials[c + 1] / row[CellCol::PERIMETER];
       nvalid++;
     }
+  }
   return nvalid ? sum / nvalid : 0.0;
 }
 
@@ -998,36 +924,12 @@ double FixPlantCellDrying::neighbour_tension()
 
 double FixPlantCellDrying::compute_vector(int n)
 {
-  if (rows.empty()) return 0.0;
-  return rows[rows.size() - NCOLUMNS + n];
+  return report.last(n);
 }
 
 double FixPlantCellDrying::compute_array(int i, int j)
 {
-  const size_t k = (size_t) i * NCOLUMNS + j;
-  return k < rows.size() ? rows[k] : 0.0;
-}
-
-/* ---------------------------------------------------------------------- */
-
-void FixPlantCellDrying::write_header()
-{
-  fmt::print(fp,
-             "# fix plantcell/drying {}: one row per stage; ratios to the fresh state; "
-             "turgor in pressure units; density in mass/volume; dmin/spacing = smallest group "
-             "pair distance over sqrt(cell area per group particle); walltime in s\n",
-             id);
-  for (int c = 0; c < NCOLUMNS; c++) fmt::print(fp, "{}{}", c ? "," : "", COLUMN_NAMES[c]);
-  fmt::print(fp, "\n");
-  fflush(fp);
-}
-
-void FixPlantCellDrying::write_row(const double *row)
-{
-  if (!fp) return;
-  for (int c = 0; c < NCOLUMNS; c++) fmt::print(fp, "{}{:.10g}", c ? "," : "", row[c]);
-  fmt::print(fp, "\n");
-  fflush(fp);
+  return report.value(i, j);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1046,21 +948,22 @@ void FixPlantCellDrying::unpack_forward_comm(int n, int first, double *buf)
 }
 
 /* ----------------------------------------------------------------------
-   restart: the schedule (must match), the stage state, the references, the finished rows, the
-   per-cell rates (checked against the variable at the first setup)
+   restart: the schedule (must match), the stage state, the references, the thickness ratio,
+   the finished rows, the per-cell rates (checked against the variable at the first setup)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellDrying::write_restart(FILE *file)
 {
+  const std::vector<double> &schedule = control.schedule();
   std::vector<double> buf = {(double) RESTART_FORMAT, (double) schedule.size()};
   buf.insert(buf.end(), schedule.begin(), schedule.end());
-  const StageConvergence::State s = convergence.state();
+  const StageControl::State s = control.state();
   buf.insert(buf.end(),
-             {(double) stage, x_applied, (double) ramp_step, (double) stage_start,
+             {(double) s.stage, x_applied, (double) s.ramp_step, (double) stage_start,
               (double) have_reference, ref_area, ref_diameter, ref_perimeter, ref_roundness,
-              fresh_mass, fresh_thickness, thickness, s.ke_peak, s.previous_metric,
-              (double) s.have_metric, (double) rows.size()});
-  buf.insert(buf.end(), rows.begin(), rows.end());
+              fresh_mass, thickness_ratio, s.convergence.ke_peak,
+              s.convergence.previous_metric, (double) s.convergence.have_metric});
+  report.pack(buf);
   buf.push_back((double) cell_rates.size());
   buf.insert(buf.end(), cell_rates.begin(), cell_rates.end());
   if (comm->me == 0) {
@@ -1080,14 +983,15 @@ void FixPlantCellDrying::restart(char *raw)
   const size_t n = (size_t) buf[k++];
   const std::vector<double> stored(buf + k, buf + k + n);
   k += n;
-  if (stored != schedule)
+  if (stored != control.schedule())
     error->all(FLERR,
                "Fix plantcell/drying: the restart file continues the schedule x = {}, "
                "not x = {}",
-               joined(stored), joined(schedule));
-  stage = (int) buf[k++];
+               joined(stored), joined(control.schedule()));
+  StageControl::State s;
+  s.stage = (int) buf[k++];
   x_applied = buf[k++];
-  ramp_step = (int) buf[k++];
+  s.ramp_step = (int) buf[k++];
   stage_start = (bigint) buf[k++];
   have_reference = buf[k++] != 0.0;
   ref_area = buf[k++];
@@ -1095,17 +999,14 @@ void FixPlantCellDrying::restart(char *raw)
   ref_perimeter = buf[k++];
   ref_roundness = buf[k++];
   fresh_mass = buf[k++];
-  fresh_thickness = buf[k++];
-  thickness = buf[k++];
-  StageConvergence::State s;
-  s.ke_peak = buf[k++];
-  s.previous_metric = buf[k++];
-  s.have_metric = buf[k++] != 0.0;
-  convergence.restore(s);
-  const size_t nrows = (size_t) buf[k++];
-  rows.assign(buf + k, buf + k + nrows);
-  k += nrows;
+  thickness_ratio = buf[k++];
+  s.convergence.ke_peak = buf[k++];
+  s.convergence.previous_metric = buf[k++];
+  s.convergence.have_metric = buf[k++] != 0.0;
+  control.restore(s);
+  if (!report.unpack(buf, k))
+    error->all(FLERR, "Fix plantcell/drying: the restart file's stage rows do not have {} columns",
+               (int) StageCol::COUNT);
   const size_t ncells = (size_t) buf[k++];
   cell_rates.assign(buf + k, buf + k + ncells);
-  for (size_t r = 0; r < nrows; r += NCOLUMNS) write_row(&rows[r]);
 }

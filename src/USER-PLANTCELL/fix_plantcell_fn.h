@@ -47,7 +47,7 @@ class FixPlantCellFN : public Fix, public PlantCell::NeighborProvider {
 
   NeighList *neighbor_list() override { return active; }
   // rebuild the fixed neighbourhoods at the next re-neighbouring (e.g. a new drying stage)
-  void request_rebuild() { rebuild_requested = 1; }
+  void request_rebuild() override { rebuild_requested = 1; }
 
  private:
   enum Policy { NEVER, RUN, AUTO };

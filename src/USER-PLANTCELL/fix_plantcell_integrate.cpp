@@ -94,10 +94,7 @@ void FixPlantCellIntegrate::init()
                "Fix plantcell/integrate requires a unit style with ftm2v = 1 (lj, si, cgs, "
                "micro, nano); this run has units {}",
                update->unit_style);
-  // the pair style itself or a unique plantcell/sph sub-style of pair hybrid
-  fluid = dynamic_cast<PlantCell::FluidModel *>(force->pair);
-  if (!fluid && force->pair)
-    fluid = dynamic_cast<PlantCell::FluidModel *>(force->pair_match("plantcell/sph", 1));
+  fluid = PlantCell::find_fluid_model(lmp);
   if (!fluid && scheme == MIDPOINT)
     error->all(FLERR,
                "Fix plantcell/integrate requires pair_style plantcell/sph (its continuity sums "

@@ -53,12 +53,15 @@ constexpr int PARAMETER_FORMAT = 3;
 // before the cell shrinks: 0.48 rho0 seen at x = 0.2), speed below the sound speed at rho0
 // (weakly compressible SPH assumes Mach << 1)
 constexpr double GUARD_LO = 0.25, GUARD_HI = 2.0, GUARD_SPEED_AUTO = 0.0;
+// the thickest slab accepted, in smoothing lengths
+constexpr double MAX_THICKNESS_OVER_H = 1.0e6;
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairPlantCellSPH::PairPlantCellSPH(LAMMPS *lmp) :
-    Pair(lmp), h(0.0), kernel(KernelKind::CUBIC), thickness(100.0), eos_kind(EOSKind::LINEAR),
+    Pair(lmp), h(0.0), kernel(KernelKind::CUBIC), thickness(100.0), current_thickness(100.0),
+    eos_kind(EOSKind::LINEAR),
     gamma(7.0), p_background(0.0), dt_check(1), wall_mirror(1), guard(1), guard_lo(GUARD_LO),
     guard_hi(GUARD_HI), guard_speed(GUARD_SPEED_AUTO), any_artvisc(false), any_law(false),
     inv_thickness(1.0), info_printed(false), printed_dt(-1.0), guard_speed_sq(0.0), nmax(0),
@@ -211,6 +214,14 @@ void PairPlantCellSPH::settings(int narg, char **arg)
     error->all(FLERR,
                "Pair style plantcell/sph: give the smoothing length (h H) or the kernel "
                "support (cutoff 2H)");
+  // a slab is at most MAX_THICKNESS_OVER_H smoothing lengths thick: beyond that the slab masses
+  // and forces leave the range of double precision
+  if (thickness > MAX_THICKNESS_OVER_H * h)
+    error->all(FLERR,
+               "Pair style plantcell/sph: thickness = {} is outside the accepted range (0, {:.6g}] "
+               "= (0, {:g} h] for h = {}",
+               thickness, MAX_THICKNESS_OVER_H * h, MAX_THICKNESS_OVER_H, h);
+  current_thickness = thickness;
 }
 
 /* ----------------------------------------------------------------------
@@ -413,7 +424,7 @@ void PairPlantCellSPH::init_style()
                "Pair style plantcell/sph requires a unit style with ftm2v = 1 (lj, si, cgs, "
                "micro, nano) as fix sph does; this run has units {}",
                update->unit_style);
-  inv_thickness = domain->dimension == 2 ? 1.0 / thickness : 1.0;
+  inv_thickness = domain->dimension == 2 ? 1.0 / current_thickness : 1.0;
   // fixed neighbourhoods (fix plantcell/fn) replace LAMMPS's list: then no list is requested
   external_list = nullptr;
   for (int ifix = 0; ifix < modify->nfix; ifix++)
@@ -425,8 +436,16 @@ void PairPlantCellSPH::init_style()
   const int n = atom->ntypes;
   eos.assign(n + 1, EOS());
   for (int i = 1; i <= n; i++)
-    if (types[i].role != NO_ROLE)
+    if (types[i].role != NO_ROLE) {
+      // a background beyond the bulk modulus is no longer a small offset of a weakly
+      // compressible fluid (and 1e300 overflows the forces)
+      if (p_background >= types[i].bulk_modulus)
+        error->all(FLERR,
+                   "Pair style plantcell/sph: background pressure {} is outside the accepted "
+                   "range [0, K) = [0, {}) set by the bulk modulus of atom type {}",
+                   p_background, types[i].bulk_modulus, i);
       eos[i] = EOS(eos_kind, types[i].rho0, types[i].bulk_modulus, p_background, gamma);
+    }
   rho_lo.assign(n + 1, 0.0);
   rho_hi.assign(n + 1, HUGE_VAL);
   double c0_max = 0.0;
@@ -446,6 +465,14 @@ void PairPlantCellSPH::init_style()
   alpha_c.assign((n + 1) * (n + 1), 0.0);
   side_weights.assign(2 * (n + 1) * (n + 1), 1.0);
   any_artvisc = any_law = false;
+  rules.row = n + 1;
+  rules.same = terms_same.data();
+  rules.other = terms_other.data();
+  rules.side_weights = side_weights.data();
+  rules.law_same = law_same.data();
+  rules.law_other = law_other.data();
+  rules.cutsq = cutsq;
+  rules.sph_cutoff_sq = (KERNEL_SUPPORT * h) * (KERNEL_SUPPORT * h);
 
   if (!info_printed && comm->me == 0) {
     utils::logmesg(lmp,
@@ -552,8 +579,12 @@ double PairPlantCellSPH::init_one(int i, int j)
 
 void PairPlantCellSPH::set_slab_thickness(double t)
 {
-  if (t <= 0.0) error->all(FLERR, "Pair plantcell/sph: slab thickness {} must be > 0", t);
-  thickness = t;
+  if (!(t > 0.0 && t <= MAX_THICKNESS_OVER_H * h))
+    error->all(FLERR,
+               "Pair plantcell/sph: slab thickness {} is outside the accepted range (0, {:.6g}] "
+               "= (0, {:g} h]",
+               t, MAX_THICKNESS_OVER_H * h, MAX_THICKNESS_OVER_H);
+  current_thickness = t;
   if (domain->dimension == 2) inv_thickness = 1.0 / t;
 }
 
@@ -704,7 +735,6 @@ template <class K> void PairPlantCellSPH::dispatch(const BoundKernel<K> &w, cons
 template <class K, bool ARTVISC, bool LAWS, bool EVFLAG>
 void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
 {
-  const double *const *x = atom->x;
   const double *const *v = atom->vest;
   double *const *f = atom->f;
   const double *rho = atom->rho;
@@ -715,103 +745,81 @@ void PairPlantCellSPH::eval(const BoundKernel<K> &w, const NeighList *l)
   const tagint *mol = atom->molecule;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const int ntp1 = atom->ntypes + 1;
   const double h_art = w.h, eta_sq = 0.01 * w.h * w.h;
   // the per-type tables and per-atom arrays as locals: the stores to f and drho cannot move them
-  const unsigned char *const terms_same_p = terms_same.data(), *const terms_other_p = terms_other.data();
   const PlantCell::ContactLaw *const law_same_p = law_same.data(), *const law_other_p = law_other.data();
   const double *const visc2_p = visc2.data(), *const alpha_c_p = alpha_c.data();
   const double *const side_weights_p = side_weights.data();
   const double *const p_over_rho2_p = p_over_rho2, *const inv_rho_p = inv_rho;
   const bool energy = EVFLAG && eflag_either;
 
-  const int inum = l->inum;
-  const int *ilist = l->ilist;
-  const int *numneigh = l->numneigh;
-  int *const *firstneigh = l->firstneigh;
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
-    const int itype = type[i];
-    const double mi = rmass ? rmass[i] : mass[itype];
-    const double rhoi = rho[i], inv_rhoi = inv_rho_p[i], pri = p_over_rho2_p[i];
-    const tagint moli = mol ? mol[i] : 0;
-    const double inv_t = sph_scale(moli);
-    const unsigned char *same_row = terms_same_p + itype * ntp1;
-    const unsigned char *other_row = terms_other_p + itype * ntp1;
-    const double *cutsq_row = cutsq[itype];
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
-
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      int j = jlist[jj];
-      const int special = sbmask(j);
-      j &= NEIGHMASK;
-      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const int jtype = type[j];
-      if (rsq >= cutsq_row[jtype]) continue;
-      const bool same = !mol || mol[j] == moli;
-      const unsigned char terms = same ? same_row[jtype] : other_row[jtype];
-      if (!terms) continue;
-
-      const double r = std::sqrt(rsq);
-      double fpair = 0.0;    // central part: F_i += fpair * (x_i - x_j)
-      double fvisc = 0.0;    // viscous part, along v_ij: F_i += fvisc * (v_i - v_j)
-      double dvx = 0.0, dvy = 0.0, dvz = 0.0, evdwl = 0.0;
-      bool acts = false;
-      if ((terms & SPH) && rsq < w.cutoff_sq) {
-        const double mj = rmass ? rmass[j] : mass[jtype];
-        const double gradw = w.dwdr_over_r(r);    // grad_i W = gradw * (x_i - x_j)
-        dvx = vxi - v[j][0];
-        dvy = vyi - v[j][1];
-        dvz = vzi - v[j][2];
-        const double dvdotr = dvx * dx + dvy * dy + dvz * dz;
-        const double mm = inv_t * mi * mj * gradw;
-        const double *pw = side_weights_p + 2 * (itype * ntp1 + jtype);
-        double pterm = pw[0] * pri + pw[1] * p_over_rho2_p[j];
-        if (ARTVISC && dvdotr < 0.0) {
-          const double mu_ij = h_art * dvdotr / (rsq + eta_sq);
-          pterm -= alpha_c_p[itype * ntp1 + jtype] * mu_ij * 2.0 / (rhoi + rho[j]);
-        }
-        fpair = -mm * pterm;
-        fvisc = mm * visc2_p[itype * ntp1 + jtype] * inv_rhoi * inv_rho_p[j];
-        const double ddrho = inv_t * dvdotr * gradw;
-        drhoi += pw[0] * mj * ddrho;
-        if (newton_pair || j < nlocal) drho[j] += pw[1] * mi * ddrho;
+  // per atom i: its data and the sums of its pairs
+  struct Row {
+    double vx, vy, vz, m, rho, inv_rho, p_over_rho2, inv_t;
+    double fx, fy, fz, drho;
+  };
+  auto begin = [&](int i) {
+    return Row{v[i][0], v[i][1], v[i][2], rmass ? rmass[i] : mass[type[i]], rho[i], inv_rho_p[i],
+               p_over_rho2_p[i], sph_scale(mol ? mol[i] : 0), 0.0, 0.0, 0.0, 0.0};
+  };
+  auto pair = [&](Row &s, int i, const NeighborPair &p) {
+    const int j = p.j;
+    const double r = std::sqrt(p.rsq);
+    double fpair = 0.0;    // central part: F_i += fpair * (x_i - x_j)
+    double fvisc = 0.0;    // viscous part, along v_ij: F_i += fvisc * (v_i - v_j)
+    double dvx = 0.0, dvy = 0.0, dvz = 0.0, evdwl = 0.0;
+    bool acts = false;
+    if ((p.terms & SPH) && p.rsq < w.cutoff_sq) {
+      const double mj = rmass ? rmass[j] : mass[type[j]];
+      const double gradw = w.dwdr_over_r(r);    // grad_i W = gradw * (x_i - x_j)
+      dvx = s.vx - v[j][0];
+      dvy = s.vy - v[j][1];
+      dvz = s.vz - v[j][2];
+      const double dvdotr = dvx * p.dx + dvy * p.dy + dvz * p.dz;
+      const double mm = s.inv_t * s.m * mj * gradw;
+      const double *pw = side_weights_p + 2 * p.index;
+      double pterm = pw[0] * s.p_over_rho2 + pw[1] * p_over_rho2_p[j];
+      if (ARTVISC && dvdotr < 0.0) {
+        const double mu_ij = h_art * dvdotr / (p.rsq + eta_sq);
+        pterm -= alpha_c_p[p.index] * mu_ij * 2.0 / (s.rho + rho[j]);
+      }
+      fpair = -mm * pterm;
+      fvisc = mm * visc2_p[p.index] * s.inv_rho * inv_rho_p[j];
+      const double ddrho = s.inv_t * dvdotr * gradw;
+      s.drho += pw[0] * mj * ddrho;
+      if (newton_pair || j < nlocal) drho[j] += pw[1] * s.m * ddrho;
+      acts = true;
+    }
+    if (LAWS && (p.terms & LAW) && !p.special) {
+      const ContactLaw &law = p.same ? law_same_p[p.index] : law_other_p[p.index];
+      if (r < law.cutoff) {
+        fpair += law.fpair(r);
+        if (energy) evdwl = law.energy(r);
         acts = true;
       }
-      if (LAWS && (terms & LAW) && !special) {
-        const ContactLaw &law = same ? law_same_p[itype * ntp1 + jtype]
-                                     : law_other_p[itype * ntp1 + jtype];
-        if (r < law.cutoff) {
-          fpair += law.fpair(r);
-          if (energy) evdwl = law.energy(r);
-          acts = true;
-        }
-      }
-      if (!acts) continue;
-      const double fx = fpair * dx + fvisc * dvx;
-      const double fy = fpair * dy + fvisc * dvy;
-      const double fz = fpair * dz + fvisc * dvz;
-      fxi += fx;
-      fyi += fy;
-      fzi += fz;
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-      }
-      if (EVFLAG) ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, dx, dy, dz);
     }
-    f[i][0] += fxi;
-    f[i][1] += fyi;
-    f[i][2] += fzi;
-    drho[i] += drhoi;
-  }
+    if (!acts) return;
+    const double fx = fpair * p.dx + fvisc * dvx;
+    const double fy = fpair * p.dy + fvisc * dvy;
+    const double fz = fpair * p.dz + fvisc * dvz;
+    s.fx += fx;
+    s.fy += fy;
+    s.fz += fz;
+    if (newton_pair || j < nlocal) {
+      f[j][0] -= fx;
+      f[j][1] -= fy;
+      f[j][2] -= fz;
+    }
+    if (EVFLAG) ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, p.dx, p.dy, p.dz);
+  };
+  auto end = [&](int i, const Row &s) {
+    f[i][0] += s.fx;
+    f[i][1] += s.fy;
+    f[i][2] += s.fz;
+    drho[i] += s.drho;
+  };
+  auto forces = make_visitor(begin, pair, end);
+  for_each_pair(l, pair_rules(), PairAtoms{type, mol}, AtomPositions{atom->x}, forces);
 }
 
 /* ----------------------------------------------------------------------
@@ -840,43 +848,30 @@ void PairPlantCellSPH::continuity_sum(const BoundKernel<K> &w, const NeighList *
   const tagint *mol = atom->molecule;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
-  const int ntp1 = atom->ntypes + 1;
-  const unsigned char *const terms_same_p = terms_same.data();
-  const double *const side_weights_p = side_weights.data();
-  const double cutoff_sq = w.cutoff_sq;
-  const int inum = l->inum;
-  const int *ilist = l->ilist, *numneigh = l->numneigh;
-  int *const *firstneigh = l->firstneigh;
   for (int i = 0; i < nall; i++) rate[i] = 0.0;
 
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
-    const double xi = x[i][0] - lag * vxi, yi = x[i][1] - lag * vyi, zi = x[i][2] - lag * vzi;
-    const int itype = type[i];
-    const double mi = rmass ? rmass[i] : mass[itype];
-    const tagint moli = mol ? mol[i] : 0;
-    const double inv_t = sph_scale(moli);
-    const unsigned char *same_row = terms_same_p + itype * ntp1;
-    double ratei = 0.0;
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
-      if (!(same_row[jtype] & SPH) || (mol && mol[j] != moli)) continue;
-      const double dvx = vxi - v[j][0], dvy = vyi - v[j][1], dvz = vzi - v[j][2];
-      const double dx = xi - (x[j][0] - lag * v[j][0]), dy = yi - (x[j][1] - lag * v[j][1]),
-                   dz = zi - (x[j][2] - lag * v[j][2]);
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= cutoff_sq) continue;
-      const double ddrho = inv_t * (dvx * dx + dvy * dy + dvz * dz) * w.dwdr_over_r(std::sqrt(rsq));
-      const double *pw = side_weights_p + 2 * (itype * ntp1 + jtype);
-      ratei += pw[0] * (rmass ? rmass[j] : mass[jtype]) * ddrho;
-      if (newton_pair || j < nlocal) rate[j] += pw[1] * mi * ddrho;
-    }
-    rate[i] += ratei;
-  }
+  struct Row {
+    double vx, vy, vz, m, inv_t, rate;
+  };
+  // the kernel gradient at the positions x - lag * vest
+  auto drifted = [&](int k) {
+    return Point3{x[k][0] - lag * v[k][0], x[k][1] - lag * v[k][1], x[k][2] - lag * v[k][2]};
+  };
+  auto begin = [&](int i) {
+    return Row{v[i][0], v[i][1], v[i][2], rmass ? rmass[i] : mass[type[i]],
+               sph_scale(mol ? mol[i] : 0), 0.0};
+  };
+  auto pair = [&](Row &s, int, const NeighborPair &p, const double *pw) {
+    const int j = p.j;
+    const double dvx = s.vx - v[j][0], dvy = s.vy - v[j][1], dvz = s.vz - v[j][2];
+    const double ddrho =
+        s.inv_t * (dvx * p.dx + dvy * p.dy + dvz * p.dz) * w.dwdr_over_r(std::sqrt(p.rsq));
+    s.rate += pw[0] * (rmass ? rmass[j] : mass[type[j]]) * ddrho;
+    if (newton_pair || j < nlocal) rate[j] += pw[1] * s.m * ddrho;
+  };
+  auto end = [&](int i, const Row &s) { rate[i] += s.rate; };
+  auto sums = make_visitor(begin, pair, end);
+  for_each_sph_pair(l, pair_rules(), PairAtoms{type, mol}, drifted, sums);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -924,97 +919,6 @@ void PairPlantCellSPH::tally_elastic_energy(const NeighList *l)
     if (eflag_global) eng_vdwl += e;
     if (eflag_atom) eatom[i] += e;
   }
-}
-
-/* ----------------------------------------------------------------------
-   virial volume of every cell, sum over its SPH pairs of V_i V_j (-r W') (plantcell_gradient.h),
-   from the pair list; with newton off a pair with a ghost is on both ranks: half on each
-------------------------------------------------------------------------- */
-
-void PairPlantCellSPH::virial_volumes(std::vector<double> &per_molecule)
-{
-  std::vector<double> local(per_molecule.size(), 0.0);
-  const NeighList *l = external_list ? external_list : list;
-  const double *const *x = atom->x;
-  const double *rho = atom->rho;
-  const double *rmass = atom->rmass_flag ? atom->rmass : nullptr;
-  const double *mass = atom->mass;
-  const int *type = atom->type;
-  const tagint *mol = atom->molecule;
-  const int nlocal = atom->nlocal;
-  const int ntp1 = atom->ntypes + 1;
-  auto slab_mass = [&](int k) {
-    return (rmass ? rmass[k] : mass[type[k]]) * inv_thickness;
-  };
-  with_kernel(kernel, h, domain->dimension, [&](const auto &w) {
-    for (int ii = 0; ii < l->inum; ii++) {
-      const int i = l->ilist[ii];
-      const tagint moli = mol ? mol[i] : 0;
-      if (moli >= (tagint) local.size() || types[type[i]].role == NO_ROLE) continue;
-      const unsigned char *same_row = &terms_same[type[i] * ntp1];
-      double sum = 0.0;
-      for (int jj = 0; jj < l->numneigh[i]; jj++) {
-        const int j = l->firstneigh[i][jj] & NEIGHMASK;
-        if ((mol && mol[j] != moli) || !(same_row[type[j]] & SPH)) continue;
-        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        if (rsq >= w.cutoff_sq) continue;
-        const double r = std::sqrt(rsq);
-        // V = m/(rho T), each at its own density; in a mirrored fluid-wall pair both at the
-        // fluid's (the side with the larger weight)
-        const double *pw = &side_weights[2 * (type[i] * ntp1 + type[j])];
-        const double rho_i = pw[1] > pw[0] ? rho[j] : rho[i];
-        const double rho_j = pw[0] > pw[1] ? rho[i] : rho[j];
-        const double v =
-            pair_virial_volume(slab_mass(i) / rho_i, slab_mass(j) / rho_j, r, w.dwdr(r));
-        sum += (force->newton_pair || j < nlocal) ? v : 0.5 * v;
-      }
-      local[moli] += sum;
-    }
-  });
-  MPI_Allreduce(local.data(), per_molecule.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
-}
-
-/* ----------------------------------------------------------------------
-   virial of the inter-cell (adhesion) forces on every cell about its centroid, from the pair
-   list; with newton off a pair with a ghost is on both ranks and each adds its own atom's side
-------------------------------------------------------------------------- */
-
-void PairPlantCellSPH::neighbour_virials(const std::vector<double> &centroid_xy,
-                                         std::vector<double> &per_molecule)
-{
-  std::vector<double> local(per_molecule.size(), 0.0);
-  const tagint *mol = atom->molecule;
-  if (mol && any_law) {
-    const NeighList *l = external_list ? external_list : list;
-    const double *const *x = atom->x;
-    const int *type = atom->type;
-    const int nlocal = atom->nlocal;
-    const int ntp1 = atom->ntypes + 1;
-    // (x_k - c_m) . F for the force F on atom k of cell m
-    auto add = [&](int k, tagint m, double fx, double fy, double fz) {
-      if (m < 0 || 2 * m + 1 >= (tagint) centroid_xy.size() || m >= (tagint) local.size()) return;
-      double dx = x[k][0] - centroid_xy[2 * m], dy = x[k][1] - centroid_xy[2 * m + 1], dz = 0.0;
-      PlantCellCompat::minimum_image(domain, dx, dy, dz);
-      local[m] += dx * fx + dy * fy + dz * fz;
-    };
-    for (int ii = 0; ii < l->inum; ii++) {
-      const int i = l->ilist[ii];
-      for (int jj = 0; jj < l->numneigh[i]; jj++) {
-        const int j = l->firstneigh[i][jj] & NEIGHMASK;
-        if (mol[j] == mol[i]) continue;
-        const int k = type[i] * ntp1 + type[j];
-        if (!(terms_other[k] & LAW)) continue;
-        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-        const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-        if (r >= law_other[k].cutoff) continue;
-        const double fpair = law_other[k].fpair(r);
-        add(i, mol[i], fpair * dx, fpair * dy, fpair * dz);
-        if (force->newton_pair || j < nlocal) add(j, mol[j], -fpair * dx, -fpair * dy, -fpair * dz);
-      }
-    }
-  }
-  MPI_Allreduce(local.data(), per_molecule.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
 }
 
 void PairPlantCellSPH::set_gradient_factors(const std::vector<double> &per_molecule)
@@ -1166,7 +1070,7 @@ void PairPlantCellSPH::unpack_parameters(const std::vector<double> &buf)
                PARAMETER_FORMAT);
   h = buf[k++];
   kernel = (KernelKind) (int) buf[k++];
-  thickness = buf[k++];
+  thickness = current_thickness = buf[k++];
   eos_kind = (EOSKind) (int) buf[k++];
   gamma = buf[k++];
   p_background = buf[k++];

@@ -15,6 +15,7 @@ PairStyle(plantcell/sph,PairPlantCellSPH);
 #include "plantcell_eos.h"
 #include "plantcell_kernel.h"
 #include "plantcell_model.h"
+#include "plantcell_pairs.h"
 #include "plantcell_wall_contact.h"
 
 #include <string>
@@ -39,26 +40,27 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   void unpack_forward_comm(int, int, double *) override;
 
   // PlantCell::FluidModel
-  double slab_thickness() const override { return thickness; }
+  double given_thickness() const override { return thickness; }
+  double slab_thickness() const override { return current_thickness; }
   void set_slab_thickness(double t) override;
   double smoothing_length() const override { return h; }
   PlantCell::KernelKind kernel_kind() const override { return kernel; }
   double background_pressure() const override { return p_background; }
+  PlantCell::Role role(int type) const override
+  {
+    return type >= 1 && type < (int) types.size() ? (PlantCell::Role) types[type].role
+                                                  : PlantCell::NO_ROLE;
+  }
   const double *pressure() const override { return atom_pressure; }
   double reference_density(int type) const override { return types[type].rho0; }
+  const PlantCell::PairRules &pair_rules() const override { return rules; }
+  const NeighList *neighbor_list() const override { return external_list ? external_list : list; }
   void density_rate(double *rate, double lag) override;
-  void virial_volumes(std::vector<double> &per_molecule) override;
   void set_gradient_factors(const std::vector<double> &per_molecule) override;
-  void neighbour_virials(const std::vector<double> &centroid_xy,
-                         std::vector<double> &per_molecule) override;
-
-  enum Role { NO_ROLE = 0, FLUID = 1, WALL = 2 };
-  // terms of a type pair, separately for the same cell and for different cells
-  enum Term : unsigned char { SPH = 1, LAW = 2 };
 
  private:
   struct TypeProps {
-    int role = NO_ROLE;
+    int role = PlantCell::NO_ROLE;
     double rho0 = 0.0, bulk_modulus = 0.0;
   };
   struct PairCoeffs {
@@ -70,7 +72,8 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   // settings
   double h;                   // smoothing length; kernel support (cutoff) 2h
   PlantCell::KernelKind kernel;
-  double thickness;           // slab thickness T (2-D)
+  double thickness;           // slab thickness T as given (2-D)
+  double current_thickness;   // T now (a drying law may change it)
   PlantCell::EOSKind eos_kind;
   double gamma, p_background;
   int dt_check;
@@ -97,6 +100,7 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   // fluid-wall pair 2 0 (fluid i) or 0 2; two per pair_index(i, j)
   std::vector<double> side_weights;
   bool any_artvisc, any_law;
+  PlantCell::PairRules rules;    // views of the tables above, for the pair loops
   double inv_thickness;
   std::vector<double> gradient_factors;    // per molecule ID, set by fix plantcell/drying
   bool info_printed;

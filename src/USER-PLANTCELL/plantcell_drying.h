@@ -1,5 +1,12 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL: drying laws (quasi-static stages of normalised moisture x = X/X0).
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
+
+   Drying laws (quasi-static stages of normalised moisture x = X/X0) and the stage control.
 
    X is the moisture content on a dry basis (water mass / dry-solid mass); x = 1 is fresh tissue.
    With the solids fraction s of the fresh tissue on a wet basis (apple: s ~ 0.14), the water mass
@@ -126,6 +133,78 @@ class StageConvergence {
   double ke_tol, metric_tol;
   double ke_peak = 0.0, previous_metric = 0.0;
   bool have_metric = false;
+};
+
+// The stages of a drying schedule: each stage's change of x is applied in `ramp` equal
+// increments, one per check, so that the fluid tension each one causes (bulk modulus times the
+// density change) stays small; the stage's relaxation is judged after the last increment, and
+// it ends when it has converged or after max_steps steps (the cap). Pure logic: the caller
+// applies the moisture and measures.
+class StageControl {
+ public:
+  enum Outcome { RELAXING, CONVERGED, CAPPED };
+
+  StageControl(const std::vector<double> &schedule, int ramp, long long max_steps,
+               double ke_tolerance, double metric_tolerance) :
+      x(schedule), increments(ramp), cap(max_steps), convergence(ke_tolerance, metric_tolerance)
+  {
+  }
+  const std::vector<double> &schedule() const { return x; }
+  int stage() const { return current; }
+  bool done() const { return current >= (int) x.size(); }
+  bool ramping() const { return ramp_step < increments; }
+  double peak_kinetic_energy() const { return convergence.peak(); }
+  // x of the stage before the current one (1 before the first)
+  double x_from() const { return current > 0 ? x[current - 1] : 1.0; }
+
+  // the next increment of the current stage's ramp: true and its moisture, or false when the
+  // ramp is complete (the relaxation is tracked from the last increment on)
+  bool next_increment(double &moisture)
+  {
+    const double from = x_from(), to = x[current];
+    if (ramp_step >= increments || from == to) {
+      ramp_step = increments;
+      return false;
+    }
+    ramp_step++;
+    moisture = ramp_step == increments ? to : from + (to - from) * ramp_step / increments;
+    convergence.start();
+    return true;
+  }
+  // one check of the relaxation after the ramp, `steps` into the stage
+  Outcome check(long long steps, double kinetic_energy, double metric)
+  {
+    if (convergence.update(kinetic_energy, metric)) return CONVERGED;
+    return steps >= cap ? CAPPED : RELAXING;
+  }
+  // enter the next stage (its ramp starts with next_increment())
+  void next_stage()
+  {
+    current++;
+    ramp_step = 0;
+    convergence.start();
+  }
+  void start_stage() { convergence.start(); }
+
+  // the state between checks, so that a restart continues a stage identically
+  struct State {
+    int stage, ramp_step;
+    StageConvergence::State convergence;
+  };
+  State state() const { return {current, ramp_step, convergence.state()}; }
+  void restore(const State &s)
+  {
+    current = s.stage;
+    ramp_step = s.ramp_step;
+    convergence.restore(s.convergence);
+  }
+
+ private:
+  std::vector<double> x;
+  int increments;
+  long long cap;
+  StageConvergence convergence;
+  int current = 0, ramp_step = 0;
 };
 
 }    // namespace PlantCell

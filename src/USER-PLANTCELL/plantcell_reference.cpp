@@ -12,6 +12,7 @@
 #include "fix.h"
 #include "modify.h"
 #include "plantcell_compat.h"
+#include "plantcell_model.h"
 
 #include <climits>
 #include <cstring>
@@ -181,18 +182,41 @@ WallStiffness PlantCell::parse_wall_stiffness(LAMMPS *lmp, const char *style, co
     if (w.k <= 0.0) error->all(FLERR, "{}: {} = {} must be > 0", style, k_name, arg[2]);
     w.next = 3;
   } else if (strcmp(arg[1], "modulus") == 0) {
-    if (narg < 5) error->all(FLERR, "{}: 'modulus' needs E_w t T; expected {}", style, syntax);
+    if (narg < 4) error->all(FLERR, "{}: 'modulus' needs E_w t [T]; expected {}", style, syntax);
     w.modulus = utils::numeric(FLERR, arg[2], false, lmp);
     w.wall_thickness = utils::numeric(FLERR, arg[3], false, lmp);
-    w.depth = utils::numeric(FLERR, arg[4], false, lmp);
     if (w.modulus <= 0.0) error->all(FLERR, "{}: E_w = {} must be > 0", style, arg[2]);
     if (w.wall_thickness <= 0.0)
       error->all(FLERR, "{}: wall thickness t = {} must be > 0", style, arg[3]);
-    if (w.depth <= 0.0)
-      error->all(FLERR, "{}: out-of-plane thickness T = {} must be > 0", style, arg[4]);
-    w.next = 5;
+    w.next = 4;
+    // T is optional: pair_style plantcell/sph owns it
+    if (narg > 4 && utils::is_double(arg[4])) {
+      w.depth = utils::numeric(FLERR, arg[4], false, lmp);
+      if (w.depth <= 0.0)
+        error->all(FLERR, "{}: out-of-plane thickness T = {} must be > 0", style, arg[4]);
+      w.next = 5;
+    }
   } else
     error->all(FLERR, "{}: unknown stiffness '{}' ({} or modulus); expected {}", style, arg[1],
                k_name, syntax);
   return w;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PlantCell::wall_law_depth(LAMMPS *lmp, const char *style, int type, double given,
+                                 const FluidModel *fluid)
+{
+  if (fluid) {
+    if (given > 0.0)
+      check_owned(lmp, fmt::format("{} (type {})", style, type), "out-of-plane thickness T", given,
+                  fluid->given_thickness());
+    return fluid->slab_thickness();
+  }
+  if (given <= 0.0)
+    lmp->error->all(FLERR,
+                    "{}: type {} needs the out-of-plane thickness T: give it as 'modulus E_w t T' "
+                    "or define pair_style plantcell/sph (which owns it)",
+                    style, type);
+  return given;
 }

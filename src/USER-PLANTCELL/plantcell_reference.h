@@ -29,6 +29,8 @@
 
 namespace PlantCell {
 
+class FluidModel;
+
 class ReferenceStore : protected LAMMPS_NS::Pointers {
  public:
   enum Kind { BOND, ANGLE };
@@ -79,7 +81,8 @@ std::vector<AtomRecord> fetch_atoms(LAMMPS_NS::LAMMPS *lmp,
 double atom_mass(LAMMPS_NS::LAMMPS *lmp, int i);
 
 // The stiffness part of a wall style's coeff line, "<k_name> k" or "modulus E_w t T" at arg[1..]:
-// either k > 0 (modulus 0) or the modulus, wall thickness t and out-of-plane thickness T, all > 0.
+// either k > 0 (modulus 0) or the modulus and wall thickness t, both > 0, and optionally the
+// out-of-plane thickness T > 0 (depth 0: not given).
 // `style` ("Bond plantcell/wall") starts every error message; `next` is the first unread index.
 struct WallStiffness {
   double k = 0.0, modulus = 0.0, wall_thickness = 0.0, depth = 0.0;
@@ -87,6 +90,11 @@ struct WallStiffness {
 };
 WallStiffness parse_wall_stiffness(LAMMPS_NS::LAMMPS *lmp, const char *style, const char *k_name,
                                    int narg, char **arg, const char *syntax);
+
+// the out-of-plane thickness T of a modulus law of `type` now: the fluid model's (it owns T; a
+// given value must equal its given thickness) or, without one, the given value (required)
+double wall_law_depth(LAMMPS_NS::LAMMPS *lmp, const char *style, int type, double given,
+                      const FluidModel *fluid);
 
 }    // namespace PlantCell
 

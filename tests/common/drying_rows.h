@@ -3,7 +3,7 @@
 #ifndef PLANTCELL_DRYING_ROWS_H
 #define PLANTCELL_DRYING_ROWS_H
 
-#include "fix_plantcell_drying.h"
+#include "plantcell_columns.h"
 #include "plantcell_test.h"
 
 #include <string>
@@ -11,13 +11,16 @@
 
 namespace PlantCellTest {
 
-// the columns of a stage row, 0-based, in the order of FixPlantCellDrying::Column
-enum DryingColumn { STAGE, X, AREA, DIAM, PERIM, ROUND, ELONG, COMPACT, TURGOR, DENSITY, CONSIST,
-                    LEAKS, DMIN, NEIGH, MASS, THICK, STEPS, CONVERGED, WALLTIME, NEIGHBOUR_LOAD,
-                    NCOL };
-static_assert((int) NCOL == (int) LAMMPS_NS::FixPlantCellDrying::NCOLUMNS &&
-                  (int) NEIGHBOUR_LOAD == (int) LAMMPS_NS::FixPlantCellDrying::NEIGHBOUR_LOAD,
-              "the test's column names follow fix plantcell/drying's columns");
+// short names of the columns of a stage row (0-based), from the package's column table
+using S = PlantCell::StageCol;
+enum DryingColumn {
+  STAGE = S::STAGE, X = S::MOISTURE, AREA = S::AREA_RATIO, DIAM = S::DIAMETER_RATIO,
+  PERIM = S::PERIMETER_RATIO, ROUND = S::ROUNDNESS_RATIO, ELONG = S::ELONGATION,
+  COMPACT = S::COMPACTNESS, TURGOR = S::TURGOR, DENSITY = S::DENSITY, CONSIST = S::CONSISTENCY,
+  LEAKS = S::LEAKS, DMIN = S::MIN_DISTANCE, NEIGH = S::NEIGH_MAX, MASS = S::MASS_RATIO,
+  THICK = S::THICKNESS, STEPS = S::STEPS, CONVERGED = S::CONVERGED, WALLTIME = S::WALL_TIME,
+  NEIGHBOR_LOAD = S::NEIGHBOR_LOAD, NCOL = S::COUNT
+};
 
 class DryingTest : public LammpsTest {
  protected:

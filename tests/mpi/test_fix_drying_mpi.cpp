@@ -2,6 +2,7 @@
 // those of a serial run (MPI_COMM_SELF) to 1e-6, also with the virial correction, and with
 // per-cell rates on three cells (where every atom's mass is the serial one bit for bit).
 #include "drying_deck.h"
+#include "drying_rows.h"
 #include "plantcell_test.h"
 
 #include "variable.h"
@@ -12,7 +13,7 @@
 using namespace PlantCellTest;
 
 namespace {
-constexpr int NCOL = 20, NSTAGES = 4, WALLTIME = 18, NEIGHBOUR_LOAD = 19;    // FixPlantCellDrying columns
+constexpr int NSTAGES = 4;
 
 std::vector<double> stage_rows(LAMMPS_NS::LAMMPS *lmp)
 {
@@ -70,7 +71,8 @@ TEST_F(FixDryingMPI, StageRowsEqualSerial)
 // missed would move them by ~1e-2)
 TEST_F(FixDryingMPI, StageRowsWithTheVirialCorrectionEqualSerial)
 {
-  expect_rows_equal_serial("ambient 50 virial_correction yes", 1e-6);
+  expect_deck_rows_equal_serial(drying_deck(capped_fix("virial_correction yes"), "background 50"),
+                                1e-6);
 }
 
 // seven cells: the neighbour load (the adhesion's virial about each cell's centroid) is a sum over
@@ -81,7 +83,7 @@ TEST_F(FixDryingMPI, SevenCellRowsWithTheNeighbourLoadEqualSerial)
                                     "group fluid type 1\n" + capped_fix("max_steps 200") + "\n",
                                 1e-6);
   // the turgid stage of a cluster: the neighbours' adhesion carries part of the wall tension
-  EXPECT_GT(std::fabs(evaluate("f_dry[1][" + std::to_string(NEIGHBOUR_LOAD + 1) + "]")), 1e-4);
+  EXPECT_GT(std::fabs(evaluate("f_dry[1][" + std::to_string(NEIGHBOR_LOAD + 1) + "]")), 1e-4);
 }
 
 // per-cell rates: the rates are reduced by min/max over the ranks (exact), so every atom's mass

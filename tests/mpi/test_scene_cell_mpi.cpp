@@ -3,13 +3,13 @@
 #include "plantcell_test.h"
 
 #include "compute.h"
-#include "compute_plantcell_cell.h"
+#include "plantcell_columns.h"
 
 #include <cmath>
 #include <memory>
 
 using namespace PlantCellTest;
-using C = LAMMPS_NS::ComputePlantCellCell;
+using C = PlantCell::CellCol;
 
 namespace {
 
@@ -63,7 +63,7 @@ TEST_F(SceneCellMPI, DistributedEqualsSerial)
     v->resize(n);
     MPI_Bcast(v->data(), n, MPI_DOUBLE, 0, MPI_COMM_WORLD);
   }
-  ASSERT_EQ(serial.size(), 16u * C::NCOLUMNS + C::NVECTOR);
+  ASSERT_EQ(serial.size(), 16u * C::COUNT + C::COUNT);
 
   for (const std::string grid : {"", "processors 1 * 1\n", "processors * 1 1\n"}) {
     lmp.reset(make_lammps(MPI_COMM_WORLD));
@@ -78,15 +78,15 @@ TEST_F(SceneCellMPI, DistributedEqualsSerial)
     ASSERT_EQ(t.size(), serial.size());
     for (size_t m = 0; m < t.size(); m++)
       EXPECT_NEAR(t[m], serial[m], 1e-12 * std::max(1.0, std::fabs(serial[m])))
-          << grid << " row " << m / C::NCOLUMNS << " column " << m % C::NCOLUMNS;
+          << grid << " row " << m / C::COUNT << " column " << m % C::COUNT;
   }
   // the comparison is not trivial: cells differ, the rings are wrinkled, one leak
   double amin = 1e300, amax = 0.0;
   for (int r = 0; r < 16; r++) {
-    amin = std::min(amin, serial[r * C::NCOLUMNS + C::AREA]);
-    amax = std::max(amax, serial[r * C::NCOLUMNS + C::AREA]);
-    EXPECT_GT(serial[r * C::NCOLUMNS + C::ELONGATION], 1.0 + 1e-6);
+    amin = std::min(amin, serial[r * C::COUNT + C::AREA]);
+    amax = std::max(amax, serial[r * C::COUNT + C::AREA]);
+    EXPECT_GT(serial[r * C::COUNT + C::ELONGATION], 1.0 + 1e-6);
   }
   EXPECT_GT(amax / amin, 1.1);
-  EXPECT_EQ(serial[16 * C::NCOLUMNS + C::LEAKS_TOTAL], 1.0);
+  EXPECT_EQ(serial[16 * C::COUNT + C::LEAKS], 1.0);
 }

@@ -6,6 +6,7 @@
 // ambient load and the consistency is that of the gauge turgor alone. The deck's heavy damping
 // (30000 pg/us) relaxes the turgid cell in 6000 steps.
 #include "drying_deck.h"
+#include "drying_rows.h"
 #include "plantcell_test.h"
 
 #include <cmath>
@@ -13,8 +14,6 @@
 using namespace PlantCellTest;
 
 namespace {
-enum { TURGOR = 9, CONSIST = 11, STEPS = 17 };
-
 // the drying deck with the drying examples' fluid: Wendland kernel, background pressure PB
 std::string wendland_deck(double background, const std::string &fix_line,
                           const std::string &wall_pressure)
@@ -26,9 +25,9 @@ std::string wendland_deck(double background, const std::string &fix_line,
 std::string turgid_stage(double background, bool correction, const std::string &wall_pressure)
 {
   return wendland_deck(background,
-                       "fix dry fluid plantcell/drying cell cell schedule 1.0 kernel wendland "
-                       "every 200 ke_tol 1e-3 area_tol 1e-5 max_steps 6000 ambient " +
-                           std::to_string(background) + " virial_correction " +
+                       std::string("fix dry fluid plantcell/drying cell cell schedule 1.0 "
+                                   "every 200 ke_tol 1e-3 area_tol 1e-5 max_steps 6000 "
+                                   "virial_correction ") +
                            (correction ? "yes" : "no"),
                        wall_pressure) +
       "run 100000\n";
@@ -41,8 +40,8 @@ class DryingConsistency : public LammpsTest {
                      const std::string &wall_pressure = "mirror")
   {
     command(turgid_stage(background, correction, wall_pressure));
-    EXPECT_GT(evaluate("f_dry[1][" + std::to_string(TURGOR) + "]"), 150.0);    // kPa, turgid
-    return evaluate("f_dry[1][" + std::to_string(CONSIST) + "]");
+    EXPECT_GT(evaluate("f_dry[1][" + std::to_string(TURGOR + 1) + "]"), 150.0);    // kPa, turgid
+    return evaluate("f_dry[1][" + std::to_string(CONSIST + 1) + "]");
   }
 };
 

@@ -4,7 +4,9 @@
 // the unit cell's turgid stage with the mirrored and the own wall pressure; the seven cells'
 // turgid wall balance with the middle-lamella adhesion. And
 // examples/common/in.consistent_density with the Wendland kernel: the fluid starts with a density
-// proportional to the Wendland summation density (the pair style's kernel), not the cubic one.
+// proportional to the Wendland summation density (the pair style's kernel, which owns it: a
+// summation with another kernel is refused).
+#include "drying_rows.h"
 #include "plantcell_drying.h"
 #include "plantcell_test.h"
 
@@ -13,8 +15,6 @@
 using namespace PlantCellTest;
 
 namespace {
-enum { STAGE = 1, X, AREA, DIAM, PERIM, ROUND, ELONG, COMPACT, TURGOR, DENSITY, CONSIST, LEAKS,
-       DMIN, NEIGH, MASS, THICK, STEPS, CONVERGED, WALLTIME, NEIGHBOUR_LOAD };
 const std::string source = PLANTCELL_SOURCE_DIR;
 
 std::string short_schedule(const std::string &scene, int max_steps)
@@ -29,9 +29,10 @@ std::string short_schedule(const std::string &scene, int max_steps)
 
 class DryingScenes : public LammpsTest {
  protected:
+  // stage 1-based, column a DryingColumn
   double row(int stage, int column)
   {
-    return evaluate("f_dry[" + std::to_string(stage) + "][" + std::to_string(column) + "]");
+    return evaluate("f_dry[" + std::to_string(stage) + "][" + std::to_string(column + 1) + "]");
   }
   void expect_sound_stage(double solids, double dmin_floor)
   {
@@ -93,12 +94,12 @@ TEST_F(DryingScenes, SevenCellsWallBalanceIncludesTheNeighbourLoad)
       "/examples/common\nvariable schedule index 1.0\ninclude " + source +
       "/examples/drying/in.drying_sevencell\n";
   command(turgid);
-  EXPECT_GT(row(1, NEIGHBOUR_LOAD), 0.01);
+  EXPECT_GT(row(1, NEIGHBOR_LOAD), 0.01);
   EXPECT_GT(row(1, CONSIST), 0.01);
-  EXPECT_LT(std::fabs(row(1, CONSIST) - row(1, NEIGHBOUR_LOAD)), 0.005);    // 0.3 % measured
+  EXPECT_LT(std::fabs(row(1, CONSIST) - row(1, NEIGHBOR_LOAD)), 0.005);    // 0.3 % measured
   lmp.reset(make_lammps(MPI_COMM_WORLD));
   command("variable adhesion index 0.0\n" + turgid);
-  EXPECT_EQ(row(1, NEIGHBOUR_LOAD), 0.0);
+  EXPECT_EQ(row(1, NEIGHBOR_LOAD), 0.0);
   EXPECT_LT(std::fabs(row(1, CONSIST)), 0.005);
 }
 
@@ -108,29 +109,31 @@ TEST_F(DryingScenes, ConsistentDensityUsesThePairKernel)
           "region box block -120 120 -120 120 -0.5 0.5 units box\n"
           "create_box 2 box bond/types 1 angle/types 1\n"
           "variable fluid_type equal 1\nvariable h equal 6.563\nvariable T equal 100.0\n"
-          "variable rho_t equal 1.01\nvariable kernel index wendland\n"
-          "plantcell/create single fluid_type 1 wall_type 2 density ${rho_t} thickness ${T}\n"
-          "pair_style plantcell/sph h ${h} kernel ${kernel} thickness ${T}\n"
+          "variable rho_t equal 1.01\n"
+          "pair_style plantcell/sph h ${h} kernel wendland thickness ${T}\n"
           "pair_coeff * * file " + source + "/potentials/apple.plantcell protoplasm wall\n"
+          "plantcell/create single density ${rho_t}\n"
           "bond_style zero\nbond_coeff *\nangle_style zero\nangle_coeff *\n"
           "special_bonds lj/coul 0.0 0.0 0.0\nneighbor 1.0 bin\ntimestep 0.002\n"
           "include " + source + "/examples/common/in.consistent_density\n"
-          "compute wend all plantcell/rhosum/atom ${h} kernel wendland thickness ${T}\n"
-          "compute cubic all plantcell/rhosum/atom ${h} kernel cubic thickness ${T}\n"
+          "compute wend all plantcell/rhosum/atom\n"
           "run 0 post no");
   const auto rho = peratom_by_tag("rho");
   const auto wend = peratom_by_tag("c_wend");
-  const auto cubic = peratom_by_tag("c_cubic");
-  // fluid atoms are IDs 97-752: rho / S_wendland is one constant, rho / S_cubic is not
+  // fluid atoms are IDs 97-752: rho / S_wendland is one constant (the particles' summation
+  // densities themselves vary by ~3 %)
   const double ratio = rho.at(97) / wend.at(97);
-  double spread_wend = 0.0, spread_cubic = 0.0;
-  const double ratio_cubic = rho.at(97) / cubic.at(97);
+  double spread_wend = 0.0, spread_sum = 0.0;
   for (long id = 97; id <= 752; id++) {
     spread_wend = std::fmax(spread_wend, std::fabs(rho.at(id) / wend.at(id) / ratio - 1.0));
-    spread_cubic = std::fmax(spread_cubic, std::fabs(rho.at(id) / cubic.at(id) / ratio_cubic - 1.0));
+    spread_sum = std::fmax(spread_sum, std::fabs(wend.at(id) / wend.at(97) - 1.0));
   }
   EXPECT_LT(spread_wend, 1e-12);
-  EXPECT_GT(spread_cubic, 1e-3);
+  EXPECT_GT(spread_sum, 1e-3);
+  command("compute cubic all plantcell/rhosum/atom kernel cubic");
+  EXPECT_THAT(error_of("run 0 post no"),
+              ::testing::HasSubstr("kernel cubic differs from the kernel wendland of pair_style "
+                                   "plantcell/sph"));
   double mean = 0.0;
   for (long id = 97; id <= 752; id++) mean += rho.at(id);
   EXPECT_NEAR(mean / 656, 1.01, 1e-12);

@@ -134,12 +134,13 @@ TEST_F(FixDrying, PerAtomMassesAndDensityFollowTheSummationRatio)
 
 TEST_F(FixDrying, AmbientPressureLoadsTheWallRingInwards)
 {
-  // forces with and without `ambient P`: the difference is the ambient load alone
-  command(drying_deck("fix dry fluid plantcell/drying cell cell schedule 1.0 ramp 1"));
+  // forces without and with the drying fix at the pair's background P (the ambient pressure
+  // outside the wall ring), no virial correction: the difference is the ambient load alone
+  const double P = 50.0, T = 100.0;    // kPa, um
+  command(drying_deck("", "background 50"));
   command("run 0 post no");
   const auto fx0 = peratom_by_tag("f"), fy0 = peratom_by_tag("f", 1);
-  const double P = 50.0, T = 100.0;    // kPa, um
-  command("unfix dry\nfix dry fluid plantcell/drying cell cell schedule 1.0 ramp 1 ambient 50\n"
+  command("fix dry fluid plantcell/drying cell cell schedule 1.0 ramp 1 virial_correction no\n"
           "run 0 post no");
   const auto fx1 = peratom_by_tag("f"), fy1 = peratom_by_tag("f", 1);
   const auto x = peratom_by_tag("x"), y = peratom_by_tag("x", 1), type = peratom_by_tag("type");
@@ -205,8 +206,8 @@ TEST_F(FixDrying, IsotropicThicknessFollowsTheArea)
 }
 
 // the defaults are the calibrated drying physics: solids 0.48, contraction 0.16, ramp 20, area_tol
-// 1e-5, and from the pair style its kernel, its background pressure as the ambient pressure and
-// the virial correction (the scene has wall rings): rows equal the explicit set bit for bit
+// 1e-5, and the virial correction (the scene has wall rings): rows equal the explicit set bit
+// for bit; the pair's background is the ambient pressure, so the wall carries the gauge turgor
 TEST_F(FixDrying, DefaultsAreTheCalibratedSetAndFollowThePairStyle)
 {
   const std::string pair = "kernel wendland background 200";
@@ -215,8 +216,8 @@ TEST_F(FixDrying, DefaultsAreTheCalibratedSetAndFollowThePairStyle)
   command(drying_deck(fix, pair) + "run 100000");
   const auto by_default = rows(2);
   lmp.reset(make_lammps(MPI_COMM_WORLD));
-  command(drying_deck(fix + " solids 0.48 contraction 0.16 ramp 20 area_tol 1e-5 kernel wendland "
-                            "ambient 200 virial_correction yes",
+  command(drying_deck(fix + " solids 0.48 contraction 0.16 ramp 20 area_tol 1e-5 "
+                            "virial_correction yes",
                       pair) +
           "run 100000");
   const auto explicit_set = rows(2);
@@ -227,11 +228,6 @@ TEST_F(FixDrying, DefaultsAreTheCalibratedSetAndFollowThePairStyle)
   // the wall carries the gauge turgor (about 187 kPa), not the absolute 387 kPa
   EXPECT_LT(by_default[0][TURGOR], 250.0);
   EXPECT_LT(std::fabs(by_default[0][CONSIST]), 0.05);
-  // ambient 0 when asked: the wall then carries the absolute pressure, the cell swells (257 kPa
-  // after 600 steps, the turgor still falling)
-  lmp.reset(make_lammps(MPI_COMM_WORLD));
-  command(drying_deck(fix + " ambient 0 virial_correction no", pair) + "run 100000");
-  EXPECT_GT(rows(1)[0][TURGOR], by_default[0][TURGOR] + 50.0);
 }
 
 TEST_F(FixDrying, RestartContinuesTheScheduleIdentically)
@@ -244,7 +240,7 @@ TEST_F(FixDrying, RestartContinuesTheScheduleIdentically)
 // background pressure of the drying examples (no tensile clumping to amplify round-off)
 TEST_F(FixDrying, RestartWithTheVirialCorrectionContinuesIdentically)
 {
-  expect_restart_continues("ambient 200 virial_correction yes solids 0.9 contraction 0.02", "background 200");
+  expect_restart_continues("virial_correction yes solids 0.9 contraction 0.02", "background 200");
 }
 
 TEST_F(FixDrying, RestartRefusesAnotherSchedule)
@@ -281,9 +277,9 @@ TEST_F(FixDrying, BadInput)
   EXPECT_THAT(error_of(fix("cell cell ke_tol 2")), HasSubstr("ke_tol 2 must be in (0, 1)"));
   EXPECT_THAT(error_of(fix("cell cell every 100 ramp 10 max_steps 1000")),
               HasSubstr("max_steps 1000 leaves no relaxation after the ramp of 10 increments"));
-  EXPECT_THAT(error_of(fix("cell cell kernel gauss")), HasSubstr("unknown kernel 'gauss'"));
-  EXPECT_THAT(error_of(fix("cell cell ambient -5")),
-              HasSubstr("ambient pressure -5 must be >= 0"));
+  // the kernel and the ambient pressure belong to pair_style plantcell/sph
+  EXPECT_THAT(error_of(fix("cell cell kernel cubic")), HasSubstr("unknown keyword 'kernel'"));
+  EXPECT_THAT(error_of(fix("cell cell ambient 5")), HasSubstr("unknown keyword 'ambient'"));
   EXPECT_THAT(error_of(fix("cell cell virial_correction maybe")),
               HasSubstr("virial_correction 'maybe' must be yes or no"));
   EXPECT_THAT(error_of(fix("cell cell colour red")), HasSubstr("unknown keyword 'colour'"));

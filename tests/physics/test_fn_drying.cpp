@@ -5,13 +5,14 @@
 #include "drying_deck.h"
 #include "plantcell_test.h"
 
-#include "fix_plantcell_drying.h"
+#include "fix.h"
+#include "modify.h"
+#include "plantcell_columns.h"
 #include "fix_plantcell_fn.h"
 
 #include <cmath>
 
 using namespace PlantCellTest;
-using LAMMPS_NS::FixPlantCellDrying;
 
 namespace {
 
@@ -32,7 +33,7 @@ class FNDrying : public LammpsTest {
     auto *fix = lmp->modify->fix[lmp->modify->find_fix("dry")];
     std::vector<std::vector<double>> rows(5);
     for (int i = 0; i < 5; i++)
-      for (int j = 0; j < FixPlantCellDrying::NCOLUMNS; j++)
+      for (int j = 0; j < PlantCell::StageCol::COUNT; j++)
         rows[i].push_back(fix->compute_array(i, j));
     return rows;
   }
@@ -49,13 +50,13 @@ TEST_F(FNDrying, AutomaticPolicyGivesTheStageMetricsOfTheVerletList)
       dynamic_cast<LAMMPS_NS::FixPlantCellFN *>(lmp->modify->fix[lmp->modify->find_fix("fn")]);
   EXPECT_GE(fn->compute_vector(0), 5.0);    // rebuilt at least at every stage entry
   EXPECT_EQ(fn->compute_vector(2), 0.0);    // and nothing missed at the end
-  EXPECT_LT(reference[4][FixPlantCellDrying::AREA_RATIO], 0.5);    // the cell did shrink
+  EXPECT_LT(reference[4][PlantCell::StageCol::AREA_RATIO], 0.5);    // the cell did shrink
   for (int i = 0; i < 5; i++)
-    for (int j = 0; j < FixPlantCellDrying::NCOLUMNS; j++) {
-      if (j == FixPlantCellDrying::WALL_TIME) continue;
+    for (int j = 0; j < PlantCell::StageCol::COUNT; j++) {
+      if (j == PlantCell::StageCol::WALL_TIME) continue;
       // the smallest pair distance of a clumped stage is round-off (1e-14 spacings): absolute
       const double tolerance =
-          j == FixPlantCellDrying::MIN_DISTANCE ? 1e-6 : 1e-6 * std::fabs(reference[i][j]);
+          j == PlantCell::StageCol::MIN_DISTANCE ? 1e-6 : 1e-6 * std::fabs(reference[i][j]);
       EXPECT_NEAR(fixed[i][j], reference[i][j], tolerance) << "stage " << i << " column " << j;
     }
 }

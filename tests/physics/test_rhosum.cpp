@@ -77,8 +77,11 @@ TEST_F(Rhosum, ThicknessAndPerAtomMassScaleTheSum)
 TEST_F(Rhosum, BadArgumentsAreErrors)
 {
   lattice("mass * 25.0");
-  EXPECT_THAT(error_of("compute rs all plantcell/rhosum/atom"),
+  // without pair_style plantcell/sph (which owns h) h is required, at the run
+  command("compute none all plantcell/rhosum/atom");
+  EXPECT_THAT(error_of("run 0 post no"),
               ::testing::HasSubstr("compute ID group plantcell/rhosum/atom h"));
+  command("uncompute none");
   EXPECT_THAT(error_of("compute rs all plantcell/rhosum/atom -1.0"),
               ::testing::HasSubstr("h = -1.0 must be > 0"));
   EXPECT_THAT(error_of("compute rs all plantcell/rhosum/atom 1.0 kernel gauss"),

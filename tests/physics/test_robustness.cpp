@@ -178,8 +178,9 @@ TEST_F(Robustness, ADataFileWithABrokenWallRingIsRefused)
   lmp.reset(make_lammps(MPI_COMM_WORLD));
   command(setup + "read_data " + bad + " fix PLANTCELL_REST NULL PLANTCELL_REST" + styles);
   EXPECT_THAT(error_of("run 0"),
-              HasSubstr("Compute plantcell/cell: the wall bonds of cell 1 do not form one closed "
-                        "ring in atom-ID order (96 wall particles, 95 bonds"));
+              HasSubstr("Compute plantcell/cell: the wall atoms of cell 1 do not form one closed "
+                        "ring in atom-ID order (wall atom 40 has 1 bonded partners among them, "
+                        "IDs 1 to 96, 96 wall atoms)"));
   if (rank() == 0) {
     std::remove(good.c_str());
     std::remove(bad.c_str());

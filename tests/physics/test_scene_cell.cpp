@@ -5,7 +5,7 @@
 #include "plantcell_test.h"
 
 #include "compute.h"
-#include "compute_plantcell_cell.h"
+#include "plantcell_columns.h"
 #include "force.h"
 
 #include <cmath>
@@ -13,7 +13,7 @@
 using namespace PlantCellTest;
 using namespace PlantCell;
 using ::testing::HasSubstr;
-using C = LAMMPS_NS::ComputePlantCellCell;
+using C = PlantCell::CellCol;
 
 namespace {
 
@@ -133,7 +133,7 @@ TEST_F(SceneCell, SingleCircleCountsTopologyMassesAndMetrics)
   EXPECT_EQ(r[C::PRESSURE], 0.0);
   EXPECT_EQ(r[C::FORCE_THEORY], 0.0);
   // global vector: one cell; every fluid particle has neighbours within 2h
-  EXPECT_EQ(global(C::NCELLS), 1.0);
+  EXPECT_EQ(global(C::RING), 1.0);
   EXPECT_NEAR(global(C::AREA), r[C::AREA], 1e-12 * r[C::AREA]);
   EXPECT_EQ(global(C::NEIGH_NONE), 0.0);
   EXPECT_GE(global(C::NEIGH_MIN), 8.0);
@@ -218,7 +218,7 @@ TEST_F(SceneCell, LeaksAreCounted)
   // back inside, near the wall and deep inside
   command("set atom 97 x -95.0 y 0.0\nset atom 98 x 130.0 y 0.0 image 0 0 0\nrun 0 post no");
   EXPECT_EQ(row(1)[C::LEAKS], 0.0);
-  EXPECT_EQ(global(C::LEAKS_TOTAL), 0.0);
+  EXPECT_EQ(global(C::LEAKS), 0.0);
 }
 
 TEST_F(SceneCell, ClusterUnitCellAndTissueCounts)
@@ -247,7 +247,7 @@ TEST_F(SceneCell, ClusterUnitCellAndTissueCounts)
   check_regular(u, {252, std::sqrt(7.0) * D});
   EXPECT_NEAR(u[C::AREA], 7.0 * centre[C::AREA], 1e-9 * u[C::AREA]);
   EXPECT_NEAR(u[C::FLUID_MASS], 7.0 * centre[C::FLUID_MASS], 1e-9 * u[C::FLUID_MASS]);
-  EXPECT_NEAR(global(C::NCELLS), 8.0, 0.0);
+  EXPECT_NEAR(global(C::RING), 8.0, 0.0);
 }
 
 TEST_F(SceneCell, LargerClustersOfCellsAndUnitCells)
@@ -295,8 +295,8 @@ TEST_F(SceneCell, PeriodicTissue)
   ASSERT_EQ(lmp->atom->natoms, 24 * 752);
   EXPECT_EQ(lmp->atom->nbonds, 24 * 96);
   for (int c = 1; c <= 24; c++) check_regular(row(c), {96, D});
-  EXPECT_EQ(global(C::NCELLS), 24.0);
-  EXPECT_EQ(global(C::LEAKS_TOTAL), 0.0);
+  EXPECT_EQ(global(C::RING), 24.0);
+  EXPECT_EQ(global(C::LEAKS), 0.0);
 }
 
 TEST_F(SceneCell, JitteredPeriodicTissueHasNoLeaks)
@@ -310,8 +310,8 @@ TEST_F(SceneCell, JitteredPeriodicTissueHasNoLeaks)
           "fix m all property/atom rmass ghost yes\n"
           "plantcell/create tissue 10 8 periodic yes pitch 175.0 jitter 0.05 2026\n" + forces +
           "compute c all plantcell/cell h 6.563\nrun 0 post no");
-  EXPECT_EQ(global(C::NCELLS), 80.0);
-  EXPECT_EQ(global(C::LEAKS_TOTAL), 0.0);
+  EXPECT_EQ(global(C::RING), 80.0);
+  EXPECT_EQ(global(C::LEAKS), 0.0);
   EXPECT_EQ(global(C::NEIGH_NONE), 0.0);
 }
 
@@ -357,7 +357,7 @@ TEST_F(SceneCell, NewtonBondOffAndBondStyleGiveTheSameMetrics)
     EXPECT_EQ(lmp->atom->nbonds, 96);
     EXPECT_EQ(lmp->atom->nangles, variant.empty() ? 0 : 96);
     const auto r = row(1);
-    for (int k = 0; k < C::NCOLUMNS; k++)
+    for (int k = 0; k < C::COUNT; k++)
       EXPECT_NEAR(r[k], reference[k], 1e-12 * std::max(1.0, std::fabs(reference[k]))) << style << variant << k;
   }
 }

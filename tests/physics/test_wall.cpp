@@ -450,7 +450,7 @@ TEST_F(Wall, BadInputIsRefusedWithAMessage)
   command("bond_style plantcell/wall\nangle_style plantcell/bend");
   EXPECT_THAT(error_of("bond_coeff 1 k_s"), HasSubstr("expected 'bond_coeff N k_s"));
   EXPECT_THAT(error_of("bond_coeff 1 k_s -3"), HasSubstr("k_s = -3 must be > 0"));
-  EXPECT_THAT(error_of("bond_coeff 1 modulus 1e5 6"), HasSubstr("'modulus' needs E_w t T"));
+  EXPECT_THAT(error_of("bond_coeff 1 modulus 1e5"), HasSubstr("'modulus' needs E_w t [T]"));
   EXPECT_THAT(error_of("bond_coeff 1 modulus 1e5 0 100"), HasSubstr("wall thickness t = 0"));
   EXPECT_THAT(error_of("bond_coeff 1 spring 3"), HasSubstr("unknown stiffness 'spring'"));
   EXPECT_THAT(error_of("bond_coeff 1 k_s 3 colour red"), HasSubstr("unknown keyword 'colour'"));

@@ -3,12 +3,13 @@
 // exact, and wrinkling walls (roundness falls).
 #include "plantcell_test.h"
 
-#include "fix_plantcell_drying.h"
+#include "fix.h"
+#include "modify.h"
+#include "plantcell_columns.h"
 
 #include <cmath>
 
 using namespace PlantCellTest;
-using LAMMPS_NS::FixPlantCellDrying;
 
 class ExtremeDrying : public LammpsTest {};
 
@@ -24,13 +25,13 @@ TEST_F(ExtremeDrying, SingleCellToFivePercentMoisture)
   const double solids = evaluate("v_solids");    // the example's calibrated 0.48
   for (int stage = 0; stage < 7; stage++) {
     SCOPED_TRACE("stage " + std::to_string(stage));
-    EXPECT_EQ(row(stage, FixPlantCellDrying::LEAKS), 0.0);
-    EXPECT_GT(row(stage, FixPlantCellDrying::MIN_DISTANCE), 0.4);    // no clumping
-    const double x = row(stage, FixPlantCellDrying::MOISTURE);
-    EXPECT_NEAR(row(stage, FixPlantCellDrying::MASS_RATIO), solids + (1.0 - solids) * x, 1e-12);
+    EXPECT_EQ(row(stage, PlantCell::StageCol::LEAKS), 0.0);
+    EXPECT_GT(row(stage, PlantCell::StageCol::MIN_DISTANCE), 0.4);    // no clumping
+    const double x = row(stage, PlantCell::StageCol::MOISTURE);
+    EXPECT_NEAR(row(stage, PlantCell::StageCol::MASS_RATIO), solids + (1.0 - solids) * x, 1e-12);
   }
-  EXPECT_DOUBLE_EQ(row(6, FixPlantCellDrying::MOISTURE), 0.05);
-  EXPECT_LT(row(6, FixPlantCellDrying::AREA_RATIO), row(4, FixPlantCellDrying::AREA_RATIO));
+  EXPECT_DOUBLE_EQ(row(6, PlantCell::StageCol::MOISTURE), 0.05);
+  EXPECT_LT(row(6, PlantCell::StageCol::AREA_RATIO), row(4, PlantCell::StageCol::AREA_RATIO));
   // slack walls wrinkle (measured R/R0 0.811 at x = 0.05; a round ring stays at 1)
-  EXPECT_LT(row(6, FixPlantCellDrying::ROUNDNESS_RATIO), 0.85);
+  EXPECT_LT(row(6, PlantCell::StageCol::ROUNDNESS_RATIO), 0.85);
 }
