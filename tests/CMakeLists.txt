@@ -6,7 +6,8 @@
 #   mpi      the same programs under mpirun -np 2 (1 and 2 ranks must agree)
 #   slow     long physics runs (skipped by the quick subset: ctest -LE slow)
 #   mpi3     the mpi programs of PLANTCELL_NP3_TESTS under mpirun -np 3 (also labelled mpi)
-# tests/mpi/*.cpp also run serially, so every MPI comparison has its 1-rank reference.
+# tests/mpi/*.cpp compare a run on MPI_COMM_WORLD with the same run on MPI_COMM_SELF: they run on
+# 2 and 3 ranks only (on one rank both sides would be the same run, a test that cannot fail).
 find_package(GTest QUIET)
 if(NOT GTest_FOUND OR NOT TARGET GTest::gmock)
   message(FATAL_ERROR "GoogleTest/GoogleMock not found: install the Debian packages libgtest-dev "
@@ -46,9 +47,10 @@ foreach(label unit physics mpi slow)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE plantcell_testlib)
-    plantcell_add_test(${label}:${name} $<TARGET_FILE:${name}>)
-    set_tests_properties(${label}:${name} PROPERTIES LABELS ${label})
-    if(label STREQUAL "mpi")
+    if(NOT label STREQUAL "mpi")
+      plantcell_add_test(${label}:${name} $<TARGET_FILE:${name}>)
+      set_tests_properties(${label}:${name} PROPERTIES LABELS ${label})
+    else()
       plantcell_add_test(mpi:${name}:np2 ${PLANTCELL_MPIRUN} $<TARGET_FILE:${name}>)
       set_tests_properties(mpi:${name}:np2 PROPERTIES LABELS mpi PROCESSORS 2)
       if(name IN_LIST PLANTCELL_NP3_TESTS)
@@ -71,7 +73,7 @@ add_test(NAME unit:error_messages_documented
                  ${CMAKE_SOURCE_DIR}/src/USER-PLANTCELL ${CMAKE_SOURCE_DIR}/doc/src/Howto_plantcell_errors.rst)
 set_tests_properties(unit:error_messages_documented PROPERTIES LABELS unit)
 
-# the benchmark driver's quick matrix (coarse scenes in every neighbour mode through the full
+# the benchmark driver's quick matrix (coarse scenes in every neighbor mode through the full
 # drying schedule, ~4 min): the modes agree, nothing leaks, the unit cell is within 5 % of the
 # reference (tools/bench_drying.py --check; timings are reported, never checked)
 add_test(NAME bench:drying_quick

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Error against run time: scene x neighbour mode x resolution through the full drying schedule.
+"""Error against run time: scene x neighbor mode x resolution through the full drying schedule.
 
     tools/bench_drying.py [--quick | --full | --scaling] [--out DIR] [--jobs N] [--lmp PATH]
                           [--only SUBSTRING] [--plots-only]
@@ -33,7 +33,7 @@ Matrices:
              step and per stage, memory per particle
 --jobs N runs N single-rank runs at a time (default 1: timings on an otherwise idle machine).
 --check exits with status 1 unless the physics holds (timings are never checked): no run leaks a
-particle, the neighbour modes of one scene and resolution give the same stage metrics (relative
+particle, the neighbor modes of one scene and resolution give the same stage metrics (relative
 1e-3), and every unit-cell run is within 5 % of the reference at every stage.
 """
 import argparse
@@ -399,7 +399,7 @@ def plots(name, runs, results, table, reference, ref_label, out):
         ax.set_xlabel("LAMMPS loop time of the full drying schedule (s, 1 core)")
         ax.set_ylabel("largest stage error against the reference (%)")
         ax.set_title(f"Error against run time (filled: unit cells; open: real cells)\n"
-                     f"reference: {ref_label} (its other neighbour modes give the same rows)",
+                     f"reference: {ref_label} (its other neighbor modes give the same rows)",
                      fontsize=9)
         ax.legend(fontsize=7)
         fig.tight_layout()

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Per-step cost of the four neighbour modes (aps, cll, verlet, fn) on the same scenes, in one run.
+"""Per-step cost of the four neighbor modes (aps, cll, verlet, fn) on the same scenes, in one run.
 
     tools/bench_neighbor.py [--steps N] [--np P] [--lmp PATH] [--scenes sevencell unitcell]
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Per-pair cost of pair_style plantcell/sph against LAMMPS's sph/taitwater/morris on the same
-# particles, cutoff (kernel support 2h = 12 um) and neighbour list, in one lmp invocation:
+# particles, cutoff (kernel support 2h = 12 um) and neighbor list, in one lmp invocation:
 # a periodic 2-D patch of fluid (60 x 60 = 3600 particles, spacing 5 um, density perturbed by
 # 0.3 %), 300 steps each, one core. Reported: the Pair time of LAMMPS's timing breakdown divided by
 # (steps x half-list pairs); the list is the same for every style. Each style runs 3 times,

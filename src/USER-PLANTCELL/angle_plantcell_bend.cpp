@@ -1,5 +1,10 @@
 /* ----------------------------------------------------------------------
-   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
 
    angle_style plantcell/bend: bending of the DEM cell wall, an angular spring on the signed
    angle theta at each wall particle (laws in plantcell_wall.h):

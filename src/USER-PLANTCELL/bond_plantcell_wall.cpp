@@ -1,5 +1,10 @@
 /* ----------------------------------------------------------------------
-   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
 
    bond_style plantcell/wall: stretching of the DEM cell wall, a linear spring plus a dashpot
    along the bond (laws in plantcell_wall.h):

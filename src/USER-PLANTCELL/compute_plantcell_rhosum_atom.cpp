@@ -1,5 +1,10 @@
 /* ----------------------------------------------------------------------
-   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
 
    compute plantcell/rhosum/atom: SPH density by summation, rho_i = sum_j m_j W(r_ij, h),
    self term included, with the package's kernels. In 2-D the sum is an areal density (mass per

@@ -1,12 +1,17 @@
 /* ----------------------------------------------------------------------
-   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
 
-   fix plantcell/fn: fixed-neighbourhood SPH (FN-SPH). Each particle's neighbours within a
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
+
+   fix plantcell/fn: fixed-neighborhood SPH (FN-SPH). Each particle's neighbors within a
    radius (default 1.5 x the pair cutoff = 3h) are found once by a cell-grid search and stored
    per particle by atom ID; they migrate with their atoms and are written to restart files.
-   After every re-neighbouring the stored IDs are translated to local indices into a half list of
-   the pairs within (cutoff + skin) that the pair style uses instead of a LAMMPS neighbour list,
-   so no binning or search happens between rebuilds of the neighbourhoods.
+   After every re-neighboring the stored IDs are translated to local indices into a half list of
+   the pairs within (cutoff + skin) that the pair style uses instead of a LAMMPS neighbor list,
+   so no binning or search happens between rebuilds of the neighborhoods.
 ------------------------------------------------------------------------- */
 
 #include "fix_plantcell_fn.h"
@@ -119,7 +124,7 @@ void FixPlantCellFN::init()
   if (!force->pair_match("plantcell/sph", 0) && comm->me == 0)
     error->warning(FLERR,
                    "Fix plantcell/fn: no pair style plantcell/sph uses the fixed "
-                   "neighbourhoods; pair style {} keeps its own list",
+                   "neighborhoods; pair style {} keeps its own list",
                    force->pair_style);
   support = force->pair->cutforce;
   radius = radius_factor * support;
@@ -257,7 +262,7 @@ double FixPlantCellFN::max_displacement()
 }
 
 /* ----------------------------------------------------------------------
-   LAMMPS's special-neighbour code of pair (i, jtag): -1 excluded, 0 plain, 1-3 special bits
+   LAMMPS's special-neighbor code of pair (i, jtag): -1 excluded, 0 plain, 1-3 special bits
 ------------------------------------------------------------------------- */
 
 int FixPlantCellFN::special_code(int i, tagint jtag) const
@@ -339,8 +344,8 @@ void FixPlantCellFN::build_active()
 }
 
 /* ----------------------------------------------------------------------
-   pairs within the kernel support that the stored neighbourhoods miss, found by an independent
-   grid search; also the interaction statistics of the seed's Table 1 (neighbours within 2h)
+   pairs within the kernel support that the stored neighborhoods miss, found by an independent
+   grid search; also the interaction statistics of the unit-cell paper's interaction counts (neighbors within 2h)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellFN::check_missed(bool warn)
@@ -378,14 +383,14 @@ void FixPlantCellFN::check_missed(bool warn)
   if (warn && missed_pairs > 0 && comm->me == 0)
     error->warning(FLERR,
                    "Fix plantcell/fn: {} pairs within the pair cutoff {:.6g} are not in the fixed "
-                   "neighbourhoods at step {} (rebuild {}): their forces are missing",
+                   "neighborhoods at step {} (rebuild {}): their forces are missing",
                    missed_pairs, support, update->ntimestep,
                    policy == NEVER ? "never" : (policy == RUN ? "run" : "auto"));
 }
 
 /* ----------------------------------------------------------------------
    1 partner builds, 2 active-list builds, 3 missed pairs (last check), 4-6 max/min/average
-   neighbours within the pair cutoff per particle, 7 particles with none, 8 most partners stored
+   neighbors within the pair cutoff per particle, 7 particles with none, 8 most partners stored
 ------------------------------------------------------------------------- */
 
 double FixPlantCellFN::compute_vector(int n)

@@ -1,5 +1,10 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -46,14 +51,14 @@ class FixPlantCellFN : public Fix, public PlantCell::NeighborProvider {
   int maxsize_restart() override;
 
   NeighList *neighbor_list() override { return active; }
-  // rebuild the fixed neighbourhoods at the next re-neighbouring (e.g. a new drying stage)
+  // rebuild the fixed neighborhoods at the next re-neighboring (e.g. a new drying stage)
   void request_rebuild() override { rebuild_requested = 1; }
 
  private:
   enum Policy { NEVER, RUN, AUTO };
   Policy policy;
   double radius_factor;    // stored radius in units of the pair cutoff (kernel support)
-  double radius;           // stored neighbourhood radius (distance units)
+  double radius;           // stored neighborhood radius (distance units)
   double support;          // pair cutoff = kernel support 2h
   double active_cutoff;    // support + neighbor skin: the list handed to the pair
   int check_every;         // steps between checks for missed pairs (0 = setup and end of run)

@@ -1,5 +1,10 @@
 /* ----------------------------------------------------------------------
-   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
 
    pair_style plantcell/sph: the cell fluid (weakly compressible SPH with continuity density,
    Morris viscosity, optional Monaghan artificial viscosity), its SPH coupling to the wall
@@ -12,7 +17,7 @@
    Wall-wall pairs of a cell have no SPH term: the wall is a solid whose in-plane stress is the
    bond tension; an SPH pressure between wall particles would add a fluid stress along the wall
    (a tension error of order wall spacing / cell radius) and make the wall pressure follow the wall
-   stretch. Wall particles carry density and pressure through their fluid neighbours.
+   stretch. Wall particles carry density and pressure through their fluid neighbors.
    2-D slab model: masses are slab masses, rho is volumetric, SPH sums are divided by the slab
    thickness T. Which terms a type pair has is decided at init; the pair loop is instantiated for
    the kernel and for the optional terms the run uses.
@@ -25,6 +30,7 @@
 #include "atom.h"
 #include "bond.h"
 #include "bond_hybrid.h"
+#include "citeme.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -46,6 +52,22 @@ using namespace LAMMPS_NS;
 using namespace PlantCell;
 
 namespace {
+const char cite_plantcell[] =
+    "USER-PLANTCELL package (SPH-DEM plant tissue drying, fixed-neighbourhood SPH, unit cells):\n\n"
+    "@Article{Karunasena14,\n"
+    " author = {H. C. P. Karunasena and W. Senadeera and R. J. Brown and Y. T. Gu},\n"
+    " title = {A particle based model to simulate microscale morphological changes of plant "
+    "tissues during drying},\n"
+    " journal = {Soft Matter},\n"
+    " year = 2014,\n"
+    " volume = 10,\n"
+    " pages = {5249--5268}\n"
+    "}\n\n"
+    "@Misc{PlantCellUnitCell,\n"
+    " title = {A unit cell approach to reduce computational time of meshfree based plant tissue "
+    "models},\n"
+    " note = {the fixed-neighbourhood SPH (FN-SPH) unit cell of seven cells}\n"
+    "}\n\n";
 // version of the restart record (1: without the guard, 2: without wall_pressure)
 constexpr int PARAMETER_FORMAT = 3;
 // default guard: density within [0.25, 2] rho0 (2 rho0: a pressure of K, far beyond any turgor;
@@ -68,6 +90,7 @@ PairPlantCellSPH::PairPlantCellSPH(LAMMPS *lmp) :
     atom_pressure(nullptr), p_over_rho2(nullptr), inv_rho(nullptr), external_list(nullptr),
     ntypes_p1(0)
 {
+  if (lmp->citeme) lmp->citeme->add(cite_plantcell);
   restartinfo = 1;
   single_enable = 0;
   comm_forward = 3;
@@ -254,7 +277,7 @@ void PairPlantCellSPH::coeff(int narg, char **arg)
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      apply_keywords(i, j, narg - 2, arg + 2, i == j);
+      apply_keywords(i, j, narg - 2, arg + 2, i == j, 1.0);
       setflag[i][j] = 1;
       count++;
     }
@@ -264,10 +287,12 @@ void PairPlantCellSPH::coeff(int narg, char **arg)
 
 /* ----------------------------------------------------------------------
    the keywords of one pair_coeff (or parameter file) line for the type pair (i, j); type
-   keywords (fluid, wall) set type i and need a diagonal pair; nothing changes on an error
+   keywords (fluid, wall) set type i and need a diagonal pair; the contact laws' lengths are
+   multiplied by length_scale; nothing changes on an error
 ------------------------------------------------------------------------- */
 
-void PairPlantCellSPH::apply_keywords(int i, int j, int narg, char **arg, bool diagonal)
+void PairPlantCellSPH::apply_keywords(int i, int j, int narg, char **arg, bool diagonal,
+                                      double length_scale)
 {
   PairCoeffs c = coeffs[pair_index(i, j)];
   TypeProps t = types[i];
@@ -284,9 +309,9 @@ void PairPlantCellSPH::apply_keywords(int i, int j, int narg, char **arg, bool d
   };
   auto law = [&](ContactLaw &l, bool attractive) {
     l.depth = number(1);
-    l.r0 = number(2);
+    l.r0 = length_scale * number(2);
     int k = 3;
-    l.cutoff = attractive ? number(k++) : l.r0;
+    l.cutoff = attractive ? length_scale * number(k++) : l.r0;
     l.p1 = exponent(k++);
     l.p2 = exponent(k++);
     if (l.depth < 0.0 || l.r0 <= 0.0)
@@ -338,9 +363,12 @@ void PairPlantCellSPH::apply_keywords(int i, int j, int narg, char **arg, bool d
 }
 
 /* ----------------------------------------------------------------------
-   parameter file: '#' starts a comment; the first statement is 'units STYLE'; every other line
-   is 'NAME1 NAME2 keyword values ...' with the keywords of pair_coeff, applied to every type
-   pair whose material names are NAME1 and NAME2 (type keywords where NAME1 = NAME2)
+   parameter file: '#' starts a comment; the first statement is 'units STYLE'; an optional
+   'reference_h H' makes the lengths of the contact laws that follow those of a scene with
+   smoothing length H, scaled by h/H for this pair style's h (they follow the particle spacing);
+   every other line is 'NAME1 NAME2 keyword values ...' with the keywords of pair_coeff, applied
+   to every type pair whose material names are NAME1 and NAME2 (type keywords where
+   NAME1 = NAME2)
 ------------------------------------------------------------------------- */
 
 void PairPlantCellSPH::read_parameter_file(const std::string &file,
@@ -366,6 +394,7 @@ void PairPlantCellSPH::read_parameter_file(const std::string &file,
   std::istringstream lines(text);
   std::string line;
   bool have_units = false;
+  double length_scale = 1.0;
   int lineno = 0;
   std::vector<bool> named(names.size(), false);
   while (std::getline(lines, line)) {
@@ -387,6 +416,14 @@ void PairPlantCellSPH::read_parameter_file(const std::string &file,
       have_units = true;
       continue;
     }
+    if (words[0] == "reference_h") {
+      if (words.size() != 2 || !utils::is_double(words[1]) || !(std::stod(words[1]) > 0.0))
+        error->all(FLERR,
+                   "Pair coeff plantcell/sph: {} line {}: expected 'reference_h H' with H > 0",
+                   file, lineno);
+      length_scale = h / std::stod(words[1]);
+      continue;
+    }
     if (words.size() < 3)
       error->all(FLERR, "Pair coeff plantcell/sph: {} line {}: expected 'NAME1 NAME2 keyword ...'",
                  file, lineno);
@@ -396,10 +433,11 @@ void PairPlantCellSPH::read_parameter_file(const std::string &file,
       for (int j = i; j <= ntypes; j++) {
         const std::string &a = names[i - 1], &b = names[j - 1];
         if (!((a == words[0] && b == words[1]) || (a == words[1] && b == words[0]))) continue;
-        apply_keywords(i, j, (int) args.size(), args.data(), i == j || words[0] == words[1]);
+        apply_keywords(i, j, (int) args.size(), args.data(), i == j || words[0] == words[1],
+                       length_scale);
         if (words[0] == words[1] && i != j) {
           // both types carry the material: its type keywords apply to each of them
-          apply_keywords(j, j, (int) args.size(), args.data(), true);
+          apply_keywords(j, j, (int) args.size(), args.data(), true, length_scale);
           setflag[j][j] = 1;
         }
         setflag[i][j] = 1;
@@ -425,7 +463,7 @@ void PairPlantCellSPH::init_style()
                "micro, nano) as fix sph does; this run has units {}",
                update->unit_style);
   inv_thickness = domain->dimension == 2 ? 1.0 / current_thickness : 1.0;
-  // fixed neighbourhoods (fix plantcell/fn) replace LAMMPS's list: then no list is requested
+  // fixed neighborhoods (fix plantcell/fn) replace LAMMPS's list: then no list is requested
   external_list = nullptr;
   for (int ifix = 0; ifix < modify->nfix; ifix++)
     if (auto provider = dynamic_cast<PlantCell::NeighborProvider *>(modify->fix[ifix]))
@@ -536,11 +574,11 @@ double PairPlantCellSPH::init_one(int i, int j)
   if (same & LAW || other) {
     any_law = true;
     if (atom->molecular != Atom::ATOMIC) {
-      // bonded wall neighbours must be told apart (special bits) or left out of the list
+      // bonded wall neighbors must be told apart (special bits) or left out of the list
       for (int level = 1; level <= 3; level++)
         if (force->special_lj[level] == 1.0 && force->special_coul[level] == 1.0)
           error->all(FLERR,
-                     "Pair plantcell/sph: special_bonds lj/coul 1.0 (1-{} neighbours) hides "
+                     "Pair plantcell/sph: special_bonds lj/coul 1.0 (1-{} neighbors) hides "
                      "bonded wall pairs from the wall contact laws; use the default "
                      "special_bonds lj/coul 0 0 0 or any weight other than 1",
                      level + 1);

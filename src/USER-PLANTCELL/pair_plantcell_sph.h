@@ -1,5 +1,10 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL package for LAMMPS: plant tissue drying with SPH + DEM.
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
 ------------------------------------------------------------------------- */
 
 #ifdef PAIR_CLASS
@@ -117,7 +122,7 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   int ntypes_p1;    // atom->ntypes + 1 at allocation: row length of the per-type-pair arrays
   int pair_index(int i, int j) const { return i * ntypes_p1 + j; }
   void allocate();
-  void apply_keywords(int i, int j, int narg, char **arg, bool diagonal);
+  void apply_keywords(int i, int j, int narg, char **arg, bool diagonal, double length_scale);
   void read_parameter_file(const std::string &file, const std::vector<std::string> &names);
   void update_pressure();
   [[noreturn]] void guard_failure(int i, const std::string &quantity) const;

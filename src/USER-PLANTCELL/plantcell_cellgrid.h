@@ -1,6 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL: a cell-linked grid for occasional neighbour searches (fix plantcell/fn builds
-   its fixed neighbourhoods with it, without LAMMPS's neighbour lists).
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
+
+   A cell-linked grid for occasional neighbor searches (fix plantcell/fn builds
+   its fixed neighborhoods with it, without LAMMPS's neighbor lists).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PLANTCELL_CELLGRID_H

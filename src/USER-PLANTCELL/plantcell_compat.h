@@ -1,6 +1,12 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL: every difference between LAMMPS versions lives here.
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
+
+   Every difference between LAMMPS versions lives here.
    Keyed on PLANTCELL_LAMMPS_VERSION (YYYYMMDD), which the build derives from the tree's
    src/version.h (LAMMPS itself has no numeric version macro). Cut-offs:
      20220324  neighbor->add_request(), comm->forward_comm(this)/reverse_comm(this)
@@ -60,7 +66,7 @@ template <class Style> inline void reverse_comm(LAMMPS_NS::Comm *comm, Style *st
 #endif
 }
 
-// kinds of neighbour list the package asks for
+// kinds of neighbor list the package asks for
 enum class ListKind { HALF, FULL, FULL_OCCASIONAL };
 
 // instance: the caller's instance_me (used by the 2021 API only)

@@ -1,6 +1,12 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL: weakly compressible equations of state for the cell fluid.
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
+
+   Weakly compressible equations of state for the cell fluid.
    Both laws have the same bulk modulus K at the reference density rho0, so c0 = sqrt(K/rho0)
    whatever the law, and both add an optional background pressure p_background:
      linear: P = K (rho/rho0 - 1)                      + p_background

@@ -1,5 +1,12 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL: how much of its pressure an SPH fluid transmits to its wall, and the
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
+
+   How much of its pressure an SPH fluid transmits to its wall, and the
    per-cell kernel-gradient normalisation that makes it all of it.
 
    The symmetric SPH pressure force of a pair (i, j) (2-D slab, V = m/(rho T)) has the virial
@@ -7,11 +14,11 @@
    T V_i P_i V_j (-r W') + T V_j P_j V_i (-r W')), so the static virial theorem of a cell (fluid
    and wall particles, held by the wall tension and an ambient pressure P_amb on the ring) reads
        mean wall bond force x perimeter = 2 T (sum_i V_i P_i G_i - P_amb A),
-       G_i = -(1/2) sum_j V_j r_ij W'(r_ij)   over the SPH neighbours j of i in its cell,
+       G_i = -(1/2) sum_j V_j r_ij W'(r_ij)   over the SPH neighbors j of i in its cell,
    with A the area of the wall polygon. The wall carries the gauge turgor P - P_amb exactly only
    if the cell's virial volume sum_i V_i G_i equals A. On a lattice G_i is the kernel's lattice
    sum (continuum value 1; Wendland C2 at h = 1.2 spacings ~0.967), and next to the wall the
-   sum is short of the missing neighbours: a turgid drying cell has sum V G ~ 0.947 A, so the
+   sum is short of the missing neighbors: a turgid drying cell has sum V G ~ 0.947 A, so the
    wall force falls 5 % short and, with a background pressure P_B = P_amb, by the shortfall
    times (P_B + P)/P (10 % at 200 kPa).
    Multiplying every kernel gradient of the cell's SPH sums by kappa = A / sum_i V_i G_i (one

@@ -1,6 +1,12 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL: SPH smoothing kernels.
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
+
+   SPH smoothing kernels.
    Convention used everywhere in the package: h is the SMOOTHING LENGTH and every kernel has
    compact support 2h (the cutoff). LAMMPS's own SPH pair styles call their cutoff "h": their Lucy
    kernel with cutoff h_LAMMPS is the Lucy kernel here with h = h_LAMMPS/2.

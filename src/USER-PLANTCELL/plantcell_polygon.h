@@ -1,6 +1,12 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL: geometry of a cell's wall polygon (pure functions, no LAMMPS).
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
+
+   Geometry of a cell's wall polygon (pure functions, no LAMMPS).
    The integrals of a closed polygon are sums of independent per-edge terms (Green's theorem), so
    ranks can add the terms of the edges they own in any order and reduce them afterwards:
      2A       = sum (x_a y_b - x_b y_a)                                     = sum c
@@ -12,7 +18,7 @@
    terms are exact for any origin; a nearby origin keeps round-off small). A clockwise polygon
    gives negative sums; polygon_shape() takes the orientation from the sign of the area.
 
-   Shape metrics (DESIGN.md section 4):
+   Shape metrics (as the plant-tissue drying literature defines them, e.g. Mayor et al. 2005):
      equivalent diameter D = sqrt(4A/pi), roundness R = 4 pi A / P^2,
      equal-second-moment ellipse: semi-axes 2 sqrt(lambda_1,2) of the area covariance matrix
        (an ellipse of semi-axes a, b has covariance eigenvalues a^2/4, b^2/4),

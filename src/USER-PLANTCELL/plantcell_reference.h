@@ -1,5 +1,12 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL: per-bond / per-angle reference state (initial lengths, initial angles) of the
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
+
+   Per-bond / per-angle reference state (initial lengths, initial angles) of the
    wall styles, kept per atom so that it migrates with the atoms, survives restarts and is written
    to data files.
 

@@ -1,8 +1,15 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL: SPH summation density of one particle,
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
+
+   SPH summation density of one particle,
        S_i = m_i W(0) + sum_j m_j W(r_ij)     (areal in 2-D: divide by the slab thickness T),
-   over the neighbours j of i that `include(j)` admits, with any kernel of plantcell_kernel.h.
-   Used by compute plantcell/rhosum/atom (all neighbours) and by fix plantcell/drying (the ratio
+   over the neighbors j of i that `include(j)` admits, with any kernel of plantcell_kernel.h.
+   Used by compute plantcell/rhosum/atom (all neighbors) and by fix plantcell/drying (the ratio
    of S_i after/before a mass change rescales atom rho).
 ------------------------------------------------------------------------- */
 
@@ -15,8 +22,8 @@
 
 namespace PlantCell {
 
-// jlist/jnum: neighbour indices of i (special bits removed with neighmask); mass_of(k): mass of
-// atom k; include(j): whether neighbour j counts
+// jlist/jnum: neighbor indices of i (special bits removed with neighmask); mass_of(k): mass of
+// atom k; include(j): whether neighbor j counts
 template <class K, class MassOf, class Include>
 inline double summation_density(const BoundKernel<K> &w, int i, const int *jlist, int jnum,
                                 int neighmask, const double *const *x, const MassOf &mass_of,

@@ -4,7 +4,7 @@
    A cell is a regular polygon of wall particles ("circle": one vertex per wall particle;
    "hexagon": six corners, wall particles equally spaced along the sides) with equivalent diameter
    D, i.e. polygon area pi D^2/4, centred at the origin, first vertex on the +x axis (circle) or at
-   30 degrees (hexagon, flat sides facing the six hexagonal-packing neighbours).
+   30 degrees (hexagon, flat sides facing the six hexagonal-packing neighbors).
 
    Fluid particles sit on rings parallel to the wall (circles, or hexagons for a hexagonal cell),
    one fluid spacing d apart, the outermost ring at distance `first_inset` from the wall line
@@ -182,7 +182,7 @@ inline int hex_cluster_cells(int rings)
 
 // centres of a hexagonal cluster: the centre cell, then ring k = 1, 2, ... (6k cells each)
 // starting at angle 0 and going anticlockwise; ring 1 is the seed's seven-cell cluster (six
-// neighbours at 0, 60, ..., 300 degrees)
+// neighbors at 0, 60, ..., 300 degrees)
 inline Vec2 cluster_centre(int index, double pitch)
 {
   if (index == 0) return {0.0, 0.0};

@@ -1,11 +1,17 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL: stable explicit time steps of the model's parts (DESIGN section 2).
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
+
+   Stable explicit time steps of the model's parts.
      acoustic CFL   dt <= C h / (c_max (1 + 1.2 alpha) + v_max)       (Monaghan 1992, with the
                                                                        artificial viscosity alpha)
                     C = 0.25 with fix plantcell/integrate; C = 0.0625 with LAMMPS's fix sph, whose
-                    half-step density anti-damps the acoustic modes (measured, bulk modulus x 100:
-                    0.95, 0.6, 0.4 and 0.32 of 0.25 h/c grow, 0.25 of it stays bounded; see
-                    doc/src/Howto_plantcell_stability.rst)
+                    half-step density anti-damps the acoustic modes (a stiff fluid's energy grows
+                    at larger steps; doc/src/Howto_plantcell_stability.rst)
      viscous        dt <= 0.125 h^2 rho0 / mu                          (Morris et al. 1997)
      spring         dt <= 0.2 * 2 / omega,  omega = sqrt(k / m)        (harmonic oscillator: 2/omega
                                                                        is the Verlet bound, 0.2 a

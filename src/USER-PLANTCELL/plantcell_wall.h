@@ -1,12 +1,19 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL: the laws of the DEM cell wall (stretching, damping, bending) and their stable
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
+
+   The laws of the DEM cell wall (stretching, damping, bending) and their stable
    explicit time steps. Pure functions; bond plantcell/wall and angle plantcell/bend only loop.
 
    Stretching of a wall segment (bond i-j, r = |x_i - x_j|, e = (x_i - x_j)/r):
      E = 1/2 k_s (r - l0)^2          (k_s is the physical spring constant: F = -k_s (r - l0))
      k_s = E_w t T / l0              (segment of length l0 and cross-section t x T)
    Dashpot along the bond:  F_i = -gamma ((v_i - v_j) . e) e
-   Bending at wall particle k between its ring neighbours a (before) and b (after):
+   Bending at wall particle k between its ring neighbors a (before) and b (after):
      theta = angle at k measured on the LEFT of the path a -> k -> b, in [0, 2 pi):
              theta = pi - atan2(s1 x s2, s1 . s2),  s1 = x_k - x_a,  s2 = x_b - x_k
              (pi = straight; < pi bent to the left, i.e. convex for a counter-clockwise ring)
@@ -24,10 +31,9 @@
 namespace PlantCell {
 
 // safety factor on the stability limit 2/omega_max of velocity Verlet for the wall ring's highest
-// mode. DESIGN section 2 suggests 0.2; measured on the seven-cell drying schedule (fix
-// plantcell/integrate, 14 Dec 2026): stage metrics equal to 1e-4 up to 0.69 x 2/omega_max, off by
-// 2 % at 0.86 x, blow-up at 1.03 x (step 38) - as the ring analysis predicts. 0.5 leaves a factor
-// 2 to the blow-up and 1.4 to the first loss of accuracy.
+// mode: the drying stages keep their metrics to 1e-4 up to about 0.7 x 2/omega_max and blow up
+// just above 1 x, as the ring analysis predicts (doc/src/Howto_plantcell_stability.rst); 0.5
+// leaves a factor 2 to the blow-up and 1.4 to the first loss of accuracy.
 constexpr double WALL_TIMESTEP_SAFETY = 0.5;
 
 // stretching stiffness of a segment of rest length l0, wall thickness t, out-of-plane depth T
@@ -107,8 +113,8 @@ inline double bend_moment(double k, double theta0, double theta)
 }
 
 // Stable time steps, WALL_TIMESTEP_SAFETY * 2 / omega_max, each from the highest mode of a
-// uniform ring (neighbouring particles in antiphase), evaluated per bond or angle with its masses.
-// Spring: a particle between two springs k, neighbours in antiphase: omega^2 = 4k/m; per bond
+// uniform ring (neighboring particles in antiphase), evaluated per bond or angle with its masses.
+// Spring: a particle between two springs k, neighbors in antiphase: omega^2 = 4k/m; per bond
 // with masses m_i, m_j: omega^2 = 2 k (1/m_i + 1/m_j).
 inline double spring_timestep(double k, double mi, double mj)
 {

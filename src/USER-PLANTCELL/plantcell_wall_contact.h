@@ -1,6 +1,12 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   USER-PLANTCELL: short-range contact laws of the wall particles.
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
+
+   Short-range contact laws of the wall particles.
    One Lennard-Jones-type (p1, p2) law, p1 > p2 > 0 integers, serves three interactions:
      boundary  fluid-wall of one cell, purely repulsive (cutoff = r0): no fluid crosses its wall
      contact   non-bonded wall-wall of one cell, purely repulsive (cutoff = r0): self-contact

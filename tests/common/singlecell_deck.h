@@ -1,5 +1,5 @@
 // The turgid single cell of examples/singlecell (96 wall + 656 fluid particles, units micro) and
-// other scenes with the same physics as test decks; `neighbor_setup` chooses the neighbour mode.
+// other scenes with the same physics as test decks; `neighbor_setup` chooses the neighbor mode.
 #ifndef PLANTCELL_SINGLECELL_DECK_H
 #define PLANTCELL_SINGLECELL_DECK_H
 

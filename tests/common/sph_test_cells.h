@@ -18,7 +18,7 @@ struct TestCells {
   int nwall = 24;                 // wall particles per cell
   double radius = 10.0;           // um, ring radius
   double spacing = 2.5;           // um, fluid lattice spacing
-  double gap = 1.2;               // um, closest wall-wall distance of neighbouring cells
+  double gap = 1.2;               // um, closest wall-wall distance of neighboring cells
   double mass = 625.0;            // pg, rho0 d^2 T with d = 2.5 um, T = 100 um
   double rho_amplitude = 0.003;   // relative density perturbation
   double v_amplitude = 0.05;      // um/us velocity perturbation

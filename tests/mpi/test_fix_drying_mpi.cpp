@@ -75,14 +75,14 @@ TEST_F(FixDryingMPI, StageRowsWithTheVirialCorrectionEqualSerial)
                                 1e-6);
 }
 
-// seven cells: the neighbour load (the adhesion's virial about each cell's centroid) is a sum over
+// seven cells: the neighbor load (the adhesion's virial about each cell's centroid) is a sum over
 // the pair list of every rank, each rank adding its own atoms' side of a pair with a ghost
-TEST_F(FixDryingMPI, SevenCellRowsWithTheNeighbourLoadEqualSerial)
+TEST_F(FixDryingMPI, SevenCellRowsWithTheNeighborLoadEqualSerial)
 {
   expect_deck_rows_equal_serial(scene_deck("cluster", 300.0, drying_setup()) +
                                     "group fluid type 1\n" + capped_fix("max_steps 200") + "\n",
                                 1e-6);
-  // the turgid stage of a cluster: the neighbours' adhesion carries part of the wall tension
+  // the turgid stage of a cluster: the neighbors' adhesion carries part of the wall tension
   EXPECT_GT(std::fabs(evaluate("f_dry[1][" + std::to_string(NEIGHBOR_LOAD + 1) + "]")), 1e-4);
 }
 

@@ -1,6 +1,6 @@
 // fix plantcell/fn across MPI ranks: over all ranks the half list holds every pair within the
 // cutoff + skin exactly once (newton on) or once per side of a ghost (newton off), and the
-// neighbour statistics equal the serial ones.
+// neighbor statistics equal the serial ones.
 #include "plantcell_test.h"
 
 #include "fix_plantcell_fn.h"

@@ -1,5 +1,5 @@
 // FN-SPH with pair plantcell/sph on the turgid single cell: 2 ranks equal 1 rank, and a restart
-// in the middle of a run continues identically (the stored neighbourhoods come back).
+// in the middle of a run continues identically (the stored neighborhoods come back).
 #include "plantcell_test.h"
 #include "singlecell_deck.h"
 
@@ -58,7 +58,7 @@ TEST_F(FNPairMPI, RestartMidRunContinuesIdentically)
           "neighbor 1.0 bin\nneigh_modify every 1 delay 0 check yes\nrun 50 post no");
   auto *fix = dynamic_cast<LAMMPS_NS::FixPlantCellFN *>(
       lmp->modify->fix[lmp->modify->find_fix("fn")]);
-  EXPECT_EQ(fix->compute_vector(0), 1.0);    // the stored neighbourhoods were used, not rebuilt
+  EXPECT_EQ(fix->compute_vector(0), 1.0);    // the stored neighborhoods were used, not rebuilt
   expect_same(straight, positions(lmp.get()), 1e-10 * 163.5);
   if (rank() == 0) std::remove("fn_pair.restart");
 }

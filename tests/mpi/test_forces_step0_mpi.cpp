@@ -58,7 +58,7 @@ TEST_F(ForcesStep0, VerletListEqualsSerial)
   compare_with_serial(deck);
 }
 
-TEST_F(ForcesStep0, FixedNeighbourhoodsEqualSerial)
+TEST_F(ForcesStep0, FixedNeighborhoodsEqualSerial)
 {
   const std::string deck = scene_deck("cluster", 300.0, fn) + flow;
   command(deck);

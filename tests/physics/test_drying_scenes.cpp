@@ -56,12 +56,12 @@ TEST_F(DryingScenes, SevenCellsDryWithTheirCalibratedLaws)
   expect_sound_stage(0.48, 0.3);    // measured 0.54 (1 and 2 ranks)
 }
 
-TEST_F(DryingScenes, UnitCellDriesWithFixedNeighbourhoods)
+TEST_F(DryingScenes, UnitCellDriesWithFixedNeighborhoods)
 {
   command(short_schedule("unitcell", 2000));
   EXPECT_EQ(evaluate("count(all)"), 1980.0);
   EXPECT_EQ(evaluate("v_solids"), 0.49);
-  EXPECT_NE(lmp->modify->find_fix("fn"), -1);    // FN-SPH neighbour mode by default
+  EXPECT_NE(lmp->modify->find_fix("fn"), -1);    // FN-SPH neighbor mode by default
   // the heavier unit-cell particles are less damped: 2000 steps after a 2-increment ramp the
   // fluid still oscillates (dmin 0.25 there; 0.71 or more at the ends of the example's stages)
   expect_sound_stage(0.49, 0.1);
@@ -84,10 +84,10 @@ TEST_F(DryingScenes, UnitCellWallCarriesTheTurgorWithTheMirroredWallPressure)
   EXPECT_GT(row(1, CONSIST), 0.03);    // 5.2 % measured (at 195 kPa)
 }
 
-// the turgid stage of the seven cells (16 us): the neighbours' adhesion pulls on each wall, so
-// the wall carries more than P r T (consistency +2.4 %), by the neighbour load (+2.1 %, the
+// the turgid stage of the seven cells (16 us): the neighbors' adhesion pulls on each wall, so
+// the wall carries more than P r T (consistency +2.4 %), by the neighbor load (+2.1 %, the
 // adhesion's virial about the cell's centroid over its perimeter); without adhesion both vanish
-TEST_F(DryingScenes, SevenCellsWallBalanceIncludesTheNeighbourLoad)
+TEST_F(DryingScenes, SevenCellsWallBalanceIncludesTheNeighborLoad)
 {
   const std::string turgid = "variable potentials index " + source +
       "/potentials/apple.plantcell\nvariable common index " + source +

@@ -26,7 +26,7 @@ class FixDrying : public DryingTest {
   // restart file equal those of the uninterrupted run to 1e-6 (pair_extra: pair_style settings)
   void expect_restart_continues(const std::string &extra, const std::string &pair_extra = "")
   {
-    // the reference run also breaks at step 1000 (a setup re-builds the neighbour lists and
+    // the reference run also breaks at step 1000 (a setup re-builds the neighbor lists and
     // re-sorts the atoms, as read_restart does): the clumping fluid of the later stages amplifies
     // the round-off of another summation order beyond 1e-6
     command(drying_deck(capped_fix(extra), pair_extra));
@@ -113,7 +113,7 @@ TEST_F(FixDrying, PerAtomMassesAndDensityFollowTheSummationRatio)
     const long id = kv.first;
     if (type.at(id) == 1) {
       EXPECT_NEAR(m1.at(id), r * kv.second, 1e-14 * kv.second);
-      // far from the wall every neighbour lost the same fraction: rho scales with the mass
+      // far from the wall every neighbor lost the same fraction: rho scales with the mass
       if (std::hypot(x.at(id), y.at(id)) < 0.6 * 81.75) {
         EXPECT_NEAR(rho1.at(id) / rho0.at(id), r, 1e-12) << "atom " << id;
         interior++;
@@ -122,7 +122,7 @@ TEST_F(FixDrying, PerAtomMassesAndDensityFollowTheSummationRatio)
       }
     } else {
       EXPECT_DOUBLE_EQ(m1.at(id), kv.second);    // walls are not in the group
-      // their density falls with their fluid neighbours, less than theirs (own mass kept)
+      // their density falls with their fluid neighbors, less than theirs (own mass kept)
       EXPECT_GT(rho1.at(id) / rho0.at(id), r);
       EXPECT_LT(rho1.at(id) / rho0.at(id), 1.0);
       walls++;

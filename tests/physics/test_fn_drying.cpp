@@ -1,6 +1,6 @@
 // FN-SPH through a full drying schedule: with the automatic rebuild policy every stage metric
 // equals the one of LAMMPS's binned Verlet list. The cell shrinks to A/A0 ~ 0.38, moving wall
-// particles by ~30 um, many times the distance after which a stored neighbourhood could miss a
+// particles by ~30 um, many times the distance after which a stored neighborhood could miss a
 // pair, so the rebuilds are exercised.
 #include "drying_deck.h"
 #include "plantcell_test.h"

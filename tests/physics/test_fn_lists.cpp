@@ -1,4 +1,4 @@
-// fix plantcell/fn without a fluid pair style: the stored neighbourhoods and the half list the
+// fix plantcell/fn without a fluid pair style: the stored neighborhoods and the half list the
 // fix hands to the pair style, against brute-force pair sets; rebuild policies; restart.
 #include "plantcell_test.h"
 
@@ -95,7 +95,7 @@ TEST_F(FNLists, HalfListHoldsExactlyThePairsWithinCutoffPlusSkin)
   for (const auto &p : listed) EXPECT_TRUE(inside_active.count(p)) << p.first << "-" << p.second;
   EXPECT_EQ(listed.size(), inside_active.size());
 
-  // statistics: neighbours within the support per particle, from brute force
+  // statistics: neighbors within the support per particle, from brute force
   std::map<long, int> count;
   for (const auto &p : inside_support) {
     count[p.first]++;
@@ -106,7 +106,7 @@ TEST_F(FNLists, HalfListHoldsExactlyThePairsWithinCutoffPlusSkin)
     most = std::max(most, c.second);
     fewest = std::min(fewest, c.second);
   }
-  EXPECT_EQ(fn_vector(0), 1.0);    // one build of the neighbourhoods
+  EXPECT_EQ(fn_vector(0), 1.0);    // one build of the neighborhoods
   EXPECT_EQ(fn_vector(2), 0.0);    // nothing missed
   EXPECT_EQ(fn_vector(3), most);
   EXPECT_EQ(fn_vector(4), fewest);
@@ -148,7 +148,7 @@ TEST_F(FNLists, RunPolicyRebuildsAtEveryRun)
   EXPECT_EQ(fn_vector(0), 3.0);
 }
 
-TEST_F(FNLists, RestartKeepsTheStoredNeighbourhoods)
+TEST_F(FNLists, RestartKeepsTheStoredNeighborhoods)
 {
   command(lattice_deck());
   command("fix fn all plantcell/fn rebuild never\nrun 0 post no");

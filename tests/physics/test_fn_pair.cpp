@@ -1,4 +1,4 @@
-// FN-SPH with pair plantcell/sph on the turgid single cell: the fixed neighbourhoods give the
+// FN-SPH with pair plantcell/sph on the turgid single cell: the fixed neighborhoods give the
 // forces and trajectories of LAMMPS's binned Verlet list.
 #include "plantcell_test.h"
 #include "singlecell_deck.h"
@@ -25,7 +25,7 @@ double largest(const std::map<long, double> &a)
 
 class FNPair : public LammpsTest {
  protected:
-  // per-tag values of `name` (x, v or f, columns 0 and 1) after `steps` steps in a neighbour mode
+  // per-tag values of `name` (x, v or f, columns 0 and 1) after `steps` steps in a neighbor mode
   std::vector<std::map<long, double>> state(const std::string &mode, int steps,
                                             const std::string &name)
   {
@@ -64,7 +64,7 @@ TEST_F(FNPair, ThousandStepTrajectoryEqualsTheVerletList)
   const auto fixed = state(fn, 1000, "x");
   auto *fix = dynamic_cast<LAMMPS_NS::FixPlantCellFN *>(
       lmp->modify->fix[lmp->modify->find_fix("fn")]);
-  EXPECT_EQ(fix->compute_vector(0), 1.0);    // no rebuild of the neighbourhoods was due
+  EXPECT_EQ(fix->compute_vector(0), 1.0);    // no rebuild of the neighborhoods was due
   EXPECT_EQ(fix->compute_vector(2), 0.0);    // nothing missed at the end
   for (int d = 0; d < 2; d++)
     for (const auto &kv : reference[d])
@@ -97,7 +97,7 @@ TEST_F(FNPair, AutomaticRebuildsFollowLargeMotionExactly)
     for (const auto &kv : reference[d])
       EXPECT_NEAR(fixed[d].at(kv.first), kv.second, 1e-6 * 163.5) << "atom " << kv.first;
   // the automatic criterion is conservative: the cell moved nearly rigidly, so the seed's
-  // never-rebuilt neighbourhoods still hold every pair (and FN-never equals the Verlet list)
+  // never-rebuilt neighborhoods still hold every pair (and FN-never equals the Verlet list)
   lmp.reset(make_lammps(MPI_COMM_WORLD));
   command(singlecell_deck(verlet + "\nfix fn all plantcell/fn rebuild never") + motion +
           "\nrun 2000 post no");

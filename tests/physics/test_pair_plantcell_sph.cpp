@@ -193,7 +193,7 @@ TEST_F(PairSPH, ContactLawsAndTheCellInteractionMatrix)
       MASS * (K_BULK * std::log(1.01) + K_BULK * (1.0 / 1.01 - 1.0)) * 2;
   EXPECT_NEAR(evaluate("pe"), pe, 1e-10 * std::fabs(pe));
 
-  // bonded neighbours kept in the list with special bits are still skipped by the contact law
+  // bonded neighbors kept in the list with special bits are still skipped by the contact law
   command("special_bonds lj 0.5 0.5 0.5\nrun 0 post no");
   EXPECT_EQ(fx(11), 0.0);
   EXPECT_NEAR(fx(9), f910, 1e-12 * std::fabs(f910));
@@ -205,7 +205,7 @@ TEST_F(PairSPH, ContactLawsAndTheCellInteractionMatrix)
 TEST_F(PairSPH, ConservativeForcesAreMinusEnergyGradient)
 {
   command(small_box(2));
-  // fluid with two walls of its cell and one wall of the neighbour cell: boundary, self-contact
+  // fluid with two walls of its cell and one wall of the neighbor cell: boundary, self-contact
   // and adhesion all act; rho = rho0 and v = 0, so the SPH forces vanish
   command(atom(1, 1, 0.0, 0.0, 1.0) + atom(2, 1, 1.9, 0.4, 1.0) + atom(2, 1, 0.8, 1.6, 1.0) +
           atom(2, 2, 2.5, 1.6, 1.0));

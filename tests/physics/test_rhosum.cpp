@@ -65,7 +65,7 @@ TEST_F(Rhosum, ThicknessAndPerAtomMassScaleTheSum)
   const double expected = square_lattice_sum(KernelKind::CUBIC, 5.0, 6.0, 2500.0) / 100.0;
   for (const auto &kv : peratom_by_tag("c_rs")) EXPECT_NEAR(kv.second, expected, 1e-12);
 
-  // mass of type 2 doubled on one atom: its neighbours within 2h see the difference
+  // mass of type 2 doubled on one atom: its neighbors within 2h see the difference
   command("set atom 1 type 2\nmass 2 5000.0\nrun 0 post no");
   const auto rho = peratom_by_tag("c_rs");
   const double w0 = kernel_w(KernelKind::CUBIC, 0.0, 6.0, 2) * 2500.0 / 100.0;

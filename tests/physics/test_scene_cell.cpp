@@ -94,7 +94,7 @@ TEST_F(SceneCell, SingleCircleCountsTopologyMassesAndMetrics)
     EXPECT_DOUBLE_EQ(atom->cv[i], 1.0);
     if (atom->type[i] != 2) continue;
     nwall++;
-    // wall atoms 1..96 in ring order: bond to the next, angle centred here, 1-2 = both neighbours
+    // wall atoms 1..96 in ring order: bond to the next, angle centred here, 1-2 = both neighbors
     const LAMMPS_NS::tagint t = atom->tag[i], next = t % 96 + 1, prev = (t + 94) % 96 + 1;
     ASSERT_EQ(atom->num_bond[i], 1);
     EXPECT_EQ(atom->bond_atom[i][0], next);
@@ -103,7 +103,7 @@ TEST_F(SceneCell, SingleCircleCountsTopologyMassesAndMetrics)
     EXPECT_EQ(atom->angle_atom2[i][0], t);
     EXPECT_EQ(atom->angle_atom3[i][0], next);
     ASSERT_EQ(atom->nspecial[i][0], 2);
-    EXPECT_EQ(atom->nspecial[i][1], 4);    // + the two second neighbours
+    EXPECT_EQ(atom->nspecial[i][1], 4);    // + the two second neighbors
   }
   EXPECT_EQ(nwall, 96);
 
@@ -132,7 +132,7 @@ TEST_F(SceneCell, SingleCircleCountsTopologyMassesAndMetrics)
   // no plantcell/sph pair: no pressure, no theory
   EXPECT_EQ(r[C::PRESSURE], 0.0);
   EXPECT_EQ(r[C::FORCE_THEORY], 0.0);
-  // global vector: one cell; every fluid particle has neighbours within 2h
+  // global vector: one cell; every fluid particle has neighbors within 2h
   EXPECT_EQ(global(C::RING), 1.0);
   EXPECT_NEAR(global(C::AREA), r[C::AREA], 1e-12 * r[C::AREA]);
   EXPECT_EQ(global(C::NEIGH_NONE), 0.0);
@@ -302,7 +302,7 @@ TEST_F(SceneCell, PeriodicTissue)
 TEST_F(SceneCell, JitteredPeriodicTissueHasNoLeaks)
 {
   // cells cut by the periodic boundary, fluid particles on it: the leak test must only use wall
-  // edges whose both ends are near (a regression: a far closest image of a ring neighbour)
+  // edges whose both ends are near (a regression: a far closest image of a ring neighbor)
   const double pitch = 175.0, lx = 10 * pitch, ly = 8 * pitch * std::sqrt(3.0) / 2.0;
   command("units micro\ndimension 2\natom_style hybrid angle sph\nboundary p p p\n"
           "region box block 0 " + std::to_string(lx) + " 0 " + std::to_string(ly) +

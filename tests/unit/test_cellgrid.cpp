@@ -1,4 +1,4 @@
-// CellGrid: the neighbour search of fix plantcell/fn against brute force.
+// CellGrid: the neighbor search of fix plantcell/fn against brute force.
 #include "plantcell_cellgrid.h"
 
 #include <gtest/gtest.h>

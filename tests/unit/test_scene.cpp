@@ -81,10 +81,10 @@ TEST(Scene, PackingDistances)
   for (int c = 1; c < 7; c++) {
     const Vec2 p = cluster_centre(c, pitch), q = cluster_centre(c % 6 + 1, pitch);
     EXPECT_NEAR(std::hypot(p.x, p.y), pitch, 1e-12);
-    EXPECT_NEAR(std::hypot(p.x - q.x, p.y - q.y), pitch, 1e-12);    // ring neighbours touch too
+    EXPECT_NEAR(std::hypot(p.x - q.x, p.y - q.y), pitch, 1e-12);    // ring neighbors touch too
   }
   // larger clusters: 1 + 3N(N+1) cells on the hexagonal lattice; no two closer than the pitch,
-  // every cell but the outer ring's has six neighbours at the pitch, ring k at hex distance k
+  // every cell but the outer ring's has six neighbors at the pitch, ring k at hex distance k
   EXPECT_EQ(hex_cluster_cells(0), 1);
   EXPECT_EQ(hex_cluster_cells(2), 19);
   EXPECT_EQ(hex_cluster_cells(5), 91);
@@ -112,7 +112,7 @@ TEST(Scene, PackingDistances)
     EXPECT_GE(r, ring * std::sqrt(3.0) / 2.0 - 1e-9) << c;
   }
   EXPECT_EQ(interior_with_six, hex_cluster_cells(rings - 1));
-  // every cell of a hexagonal packing has its nearest neighbours at the pitch
+  // every cell of a hexagonal packing has its nearest neighbors at the pitch
   const int nx = 5;
   const Vec2 a = hex_packing_centre(7, nx, pitch);    // row 1, column 2
   for (int idx : {6, 8, 2, 3, 12, 13}) {
