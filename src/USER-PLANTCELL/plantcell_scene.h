@@ -45,7 +45,8 @@ struct WallPolygon {
   double inset_area(double inset) const
   {
     const double a = apothem() - inset;
-    return a > 0.0 ? (shape == CellShape::CIRCLE ? M_PI * a * a : 2.0 * std::sqrt(3.0) * a * a) : 0.0;
+    return a > 0.0 ? (shape == CellShape::CIRCLE ? M_PI * a * a : 2.0 * std::sqrt(3.0) * a * a)
+                   : 0.0;
   }
 };
 
@@ -113,18 +114,23 @@ inline FluidRings fluid_rings(const WallPolygon &w, double spacing, double first
 inline FluidRings fluid_rings_for_count(const WallPolygon &w, int target, double inset0,
                                         double inset_per_spacing, double &spacing)
 {
-  auto rings = [&](double d) { return fluid_rings(w, d, inset0 + inset_per_spacing * d); };
+  auto rings = [&](double d) {
+    return fluid_rings(w, d, inset0 + inset_per_spacing * d);
+  };
   double lo = 1e-3 * w.apothem(), hi = w.apothem();
   for (int it = 0; it < 200 && hi - lo > 1e-14 * hi; it++) {
     const double mid = 0.5 * (lo + hi);
-    if (rings(mid).total() >= target) lo = mid;
-    else hi = mid;
+    if (rings(mid).total() >= target)
+      lo = mid;
+    else
+      hi = mid;
   }
   spacing = lo;
   FluidRings f = rings(lo);
   int excess = f.total() - target;
   const size_t tries = 4 * f.count.size() + 4 * (size_t) std::abs(excess);
-  for (size_t k = 0, it = 0; excess != 0 && !f.count.empty() && it < tries; k = (k + 1) % f.count.size(), it++) {
+  for (size_t k = 0, it = 0; excess != 0 && !f.count.empty() && it < tries;
+       k = (k + 1) % f.count.size(), it++) {
     if (excess > 0 && f.count[k] > 1) {
       f.count[k]--;
       excess--;
