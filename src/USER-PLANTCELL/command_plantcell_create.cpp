@@ -23,7 +23,6 @@
 #include "special.h"
 
 #include <cmath>
-#include <cstdint>
 #include <cstring>
 #include <string>
 
@@ -37,16 +36,6 @@ namespace {
 constexpr int SINGLE_WALL = 96, SINGLE_FLUID = 656, UNIT_WALL = 252, UNIT_FLUID = 1728;
 constexpr double SINGLE_DIAMETER = 163.5;
 constexpr int CELLS_PER_UNIT = 7;
-
-// uniform deviate in [0,1) from (seed, cell index) alone (splitmix64): independent of the ranks
-double hashed_uniform(int seed, long index)
-{
-  uint64_t z = (uint64_t) seed * 0x9E3779B97F4A7C15ULL + (uint64_t) index + 0x632BE59BD9B4E019ULL;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  z ^= z >> 31;
-  return (double) (z >> 11) * (1.0 / 9007199254740992.0);
-}
 
 }    // namespace
 
@@ -346,9 +335,7 @@ void PlantCellCreate::command(int narg, char **arg)
 
   if (gap < 0.0) gap = wall_spacing;
   const double rmax = cell.wall.circumradius() * (1.0 + jitter);
-  // centre distance of neighbouring cells: circles touch at their circumradius, hexagons at
-  // their flat sides
-  const double reach = shape == CellShape::HEXAGON ? cell.wall.apothem() * (1.0 + jitter) : rmax;
+  const double reach = cell.wall.contact_radius() * (1.0 + jitter);
   if (pitch < 0.0) pitch = 2.0 * reach + gap;
   if (scene == CLUSTER || scene == TISSUE) {
     if (pitch < 2.0 * reach)
@@ -370,13 +357,12 @@ void PlantCellCreate::command(int narg, char **arg)
     if (ny % 2)
       error->all(FLERR, "plantcell/create tissue periodic needs an even number of rows (Ny = {})",
                  ny);
-    const double want[2] = {nx * pitch, ny * pitch * std::sqrt(3.0) / 2.0};
-    if (std::fabs(len[0] - want[0]) > 1e-6 * want[0] ||
-        std::fabs(len[1] - want[1]) > 1e-6 * want[1])
+    const Vec2 want = hex_packing_period(nx, ny, pitch);
+    if (std::fabs(len[0] - want.x) > 1e-6 * want.x || std::fabs(len[1] - want.y) > 1e-6 * want.y)
       error->all(FLERR,
                  "plantcell/create tissue periodic: the box must be {:.10g} x {:.10g} "
                  "(Nx pitch x Ny pitch sqrt(3)/2 with pitch {:.10g}) but is {:.10g} x {:.10g}",
-                 want[0], want[1], pitch, len[0], len[1]);
+                 want.x, want.y, pitch, len[0], len[1]);
     for (auto &p : centres) {
       p.x += lo[0] + 0.5 * pitch;
       p.y += lo[1] + 0.25 * std::sqrt(3.0) * pitch;
@@ -456,8 +442,7 @@ void PlantCellCreate::command(int narg, char **arg)
   if (nlocal_final > atom->nmax) atom->avec->grow((int) nlocal_final);
 
   for (int c = c_begin; c < c_end; c++) {
-    const double s = jitter > 0.0 ? 1.0 + jitter * (2.0 * hashed_uniform(jitter_seed, c) - 1.0)
-                                  : 1.0;
+    const double s = jitter_scale(jitter, jitter_seed, c);
     const tagint first = maxtag_all + (tagint) c * natoms_cell + 1;
     const tagint mol = maxmol_all + c + 1;
     for (int k = 0; k < natoms_cell; k++) {

@@ -20,6 +20,7 @@
 #include "plantcell_polygon.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <vector>
 
@@ -39,6 +40,9 @@ struct WallPolygon {
   double apothem() const { return std::sqrt(area() / (sides() * std::tan(M_PI / sides()))); }
   double circumradius() const { return apothem() / std::cos(M_PI / sides()); }
   double perimeter() const { return 2.0 * sides() * apothem() * std::tan(M_PI / sides()); }
+  // half the centre distance at which two neighbours of a hexagonal packing touch: circles at
+  // their circumradius, hexagons (flat sides facing the neighbours) at their apothem
+  double contact_radius() const { return shape == CellShape::HEXAGON ? apothem() : circumradius(); }
   // wall spacing: distance between consecutive wall particles (all equal)
   double spacing() const { return perimeter() / nwall; }
   // area of the same shape with its inscribed radius reduced by `inset`
@@ -180,6 +184,12 @@ inline Vec2 hex_packing_centre(int index, int nx, double pitch)
   return {pitch * (col + 0.5 * (row % 2)), pitch * std::sqrt(3.0) / 2.0 * row};
 }
 
+// size of the periodic box that an nx x ny hexagonal packing fills (ny even)
+inline Vec2 hex_packing_period(int nx, int ny, double pitch)
+{
+  return {nx * pitch, ny * pitch * std::sqrt(3.0) / 2.0};
+}
+
 // number of cells of a hexagonal cluster of `rings` rings around a centre cell (7, 19, 37, ...)
 inline int hex_cluster_cells(int rings)
 {
@@ -202,6 +212,23 @@ inline Vec2 cluster_centre(int index, double pitch)
   const double r = ring * pitch;
   return {r * ((1.0 - f) * std::cos(phi0) + f * std::cos(phi1)),
           r * ((1.0 - f) * std::sin(phi0) + f * std::sin(phi1))};
+}
+
+// uniform deviate in [0,1) from (seed, index) alone (splitmix64)
+inline double hashed_uniform(int seed, long index)
+{
+  uint64_t z = (uint64_t) seed * 0x9E3779B97F4A7C15ULL + (uint64_t) index + 0x632BE59BD9B4E019ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  z ^= z >> 31;
+  return (double) (z >> 11) * (1.0 / 9007199254740992.0);
+}
+
+// size factor of cell `index` of a scene with size jitter f and its seed: uniform in [1-f, 1+f),
+// from (seed, index) alone so that it does not depend on which rank builds the cell
+inline double jitter_scale(double jitter, int seed, long index)
+{
+  return jitter > 0.0 ? 1.0 + jitter * (2.0 * hashed_uniform(seed, index) - 1.0) : 1.0;
 }
 
 }    // namespace PlantCell

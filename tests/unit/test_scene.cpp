@@ -120,3 +120,67 @@ TEST(Scene, PackingDistances)
     EXPECT_NEAR(std::hypot(a.x - b.x, a.y - b.y), pitch, 1e-12) << idx;
   }
 }
+
+TEST(Scene, NeighboursAtTwiceTheContactRadiusTouch)
+{
+  // along the packing directions 0 and 60 degrees, at pitch 2 contact_radius + gap the two wall
+  // rings are `gap` apart: circles vertex to vertex, hexagons flat side to flat side
+  for (CellShape shape : {CellShape::CIRCLE, CellShape::HEXAGON})
+    for (int n : {96, 252}) {
+      const WallPolygon w{shape, n, 163.5};
+      const auto ring = wall_ring(w);
+      for (double phi : {0.0, M_PI / 3.0})
+        for (double gap : {0.0, 5.0}) {
+          const double pitch = 2.0 * w.contact_radius() + gap;
+          std::vector<Vec2> neighbour = ring;
+          for (auto &p : neighbour) p.x += pitch * std::cos(phi), p.y += pitch * std::sin(phi);
+          EXPECT_NEAR(min_distance(ring, neighbour, false), gap, 1e-9)
+              << (int) shape << " " << n << " " << phi;
+        }
+    }
+}
+
+TEST(Scene, PeriodicPackingIsALattice)
+{
+  // in the box hex_packing_period gives, every cell has six nearest images at the pitch
+  const int nx = 5, ny = 4;
+  const double pitch = 170.0;
+  const Vec2 period = hex_packing_period(nx, ny, pitch);
+  for (int c = 0; c < nx * ny; c++) {
+    const Vec2 p = hex_packing_centre(c, nx, pitch);
+    int touching = 0;
+    for (int d = 0; d < nx * ny; d++) {
+      if (d == c) continue;
+      const Vec2 q = hex_packing_centre(d, nx, pitch);
+      double dx = q.x - p.x, dy = q.y - p.y;
+      dx -= period.x * std::round(dx / period.x);
+      dy -= period.y * std::round(dy / period.y);
+      const double dist = std::hypot(dx, dy);
+      EXPECT_GT(dist, pitch * (1.0 - 1e-9)) << c << " " << d;
+      if (dist < pitch * (1.0 + 1e-9)) touching++;
+    }
+    EXPECT_EQ(touching, 6) << c;
+  }
+}
+
+TEST(Scene, JitterScaleComesFromSeedAndCellAlone)
+{
+  EXPECT_EQ(jitter_scale(0.0, 2026, 5), 1.0);
+  const double f = 0.1;
+  double lo = 2.0, hi = 0.0, sum = 0.0;
+  const int n = 10000;
+  for (int c = 0; c < n; c++) {
+    const double s = jitter_scale(f, 17, c);
+    EXPECT_EQ(s, jitter_scale(f, 17, c));
+    lo = std::min(lo, s), hi = std::max(hi, s), sum += s;
+  }
+  EXPECT_GE(lo, 1.0 - f);
+  EXPECT_LT(hi, 1.0 + f);
+  EXPECT_LT(lo, 1.0 - 0.99 * f);
+  EXPECT_GT(hi, 1.0 + 0.99 * f);
+  EXPECT_NEAR(sum / n, 1.0, 0.002);
+  EXPECT_NE(jitter_scale(f, 18, 0), jitter_scale(f, 17, 0));
+  // the jittered scenes are reproducible from one version to the next: the deviates are pinned
+  EXPECT_EQ(hashed_uniform(2026, 0), 0.45119520620096321);
+  EXPECT_EQ(hashed_uniform(2026, 79), 0.1217442330555939);
+}
