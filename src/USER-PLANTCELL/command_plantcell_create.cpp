@@ -8,6 +8,9 @@
    cell, wall ring first in ring order, then the fluid), so they do not depend on the number of
    MPI ranks: each rank builds a contiguous block of cells and the atoms then migrate to their
    owners, as create_atoms does for molecules. Geometry: plantcell_scene.h.
+
+   command() runs one pass per job, in order; the Scene that layout_scene() returns carries what
+   the later passes need: the cell template, each cell's centre and jitter factor, its IDs.
 ------------------------------------------------------------------------- */
 
 #include "command_plantcell_create.h"
@@ -149,6 +152,9 @@ void PlantCellCreate::parse_keywords(Options &opt, int iarg, int narg, char **ar
       iarg += 1 + n;
       return v;
     };
+    auto value = [&]() {
+      return values(1)[0];
+    };
     auto positive = [&](const char *text) {
       const double v = utils::numeric(FLERR, text, false, lmp);
       if (v <= 0.0) error->all(FLERR, "plantcell/create: {} = {} must be > 0", key, text);
@@ -162,71 +168,71 @@ void PlantCellCreate::parse_keywords(Options &opt, int iarg, int narg, char **ar
     };
 
     if (key == "shape") {
-      const char *v = values(1)[0];
+      const char *v = value();
       if (!choose(v, {{"circle", CellShape::CIRCLE}, {"hexagon", CellShape::HEXAGON}}, opt.shape))
         error->all(FLERR, "plantcell/create: unknown shape '{}' (circle or hexagon)", v);
     } else if (key == "diameter") {
-      opt.diameter = positive(values(1)[0]);
+      opt.diameter = positive(value());
     } else if (key == "wall") {
-      const char *v = values(1)[0];
+      const char *v = value();
       opt.nwall = utils::inumeric(FLERR, v, false, lmp);
       if (opt.nwall < 6) error->all(FLERR, "plantcell/create: wall = {} must be >= 6", v);
     } else if (key == "fluid") {
-      const char *v = values(1)[0];
+      const char *v = value();
       opt.nfluid = utils::inumeric(FLERR, v, false, lmp);
       if (opt.nfluid < 1) error->all(FLERR, "plantcell/create: fluid = {} must be >= 1", v);
     } else if (key == "spacing") {
-      opt.spacing = positive(values(1)[0]);
+      opt.spacing = positive(value());
     } else if (key == "margin") {
-      opt.margin = positive(values(1)[0]);
+      opt.margin = positive(value());
     } else if (key == "gap") {
-      const char *v = values(1)[0];
+      const char *v = value();
       opt.gap = utils::numeric(FLERR, v, false, lmp);
       if (opt.gap < 0.0) error->all(FLERR, "plantcell/create: gap = {} must be >= 0", v);
     } else if (key == "pitch") {
-      opt.pitch = positive(values(1)[0]);
+      opt.pitch = positive(value());
     } else if (key == "center") {
       char **v = values(2);
       opt.center = {utils::numeric(FLERR, v[0], false, lmp),
                     utils::numeric(FLERR, v[1], false, lmp)};
       opt.center_given = true;
     } else if (key == "rings") {
-      const char *v = values(1)[0];
+      const char *v = value();
       if (opt.scene != SceneKind::CLUSTER)
         error->all(FLERR, "plantcell/create: keyword 'rings' is for clusters only");
       opt.rings = utils::inumeric(FLERR, v, false, lmp);
       if (opt.rings < 0 || opt.rings > 1000)
         error->all(FLERR, "plantcell/create: rings = {} must be between 0 and 1000", v);
     } else if (key == "cells") {
-      const char *v = values(1)[0];
+      const char *v = value();
       if (opt.scene != SceneKind::TISSUE && opt.scene != SceneKind::CLUSTER)
         error->all(FLERR, "plantcell/create: keyword 'cells' is for clusters and tissues only");
       if (!choose(v, {{"single", false}, {"unit", true}}, opt.unit_cells))
         error->all(FLERR, "plantcell/create: cells = '{}' must be single or unit", v);
     } else if (key == "periodic") {
-      const char *v = values(1)[0];
+      const char *v = value();
       if (opt.scene != SceneKind::TISSUE)
         error->all(FLERR, "plantcell/create: keyword 'periodic' is for tissues only");
       if (!choose(v, {{"yes", true}, {"no", false}}, opt.periodic))
         error->all(FLERR, "plantcell/create: periodic = '{}' must be yes or no", v);
     } else if (key == "fluid_type") {
-      opt.fluid_type = type_in(values(1)[0], atom->ntypes);
+      opt.fluid_type = type_in(value(), atom->ntypes);
     } else if (key == "wall_type") {
-      opt.wall_type = type_in(values(1)[0], atom->ntypes);
+      opt.wall_type = type_in(value(), atom->ntypes);
     } else if (key == "bond_type") {
-      opt.bond_type = type_in(values(1)[0], atom->nbondtypes);
+      opt.bond_type = type_in(value(), atom->nbondtypes);
     } else if (key == "angle_type") {
-      opt.angle_type = type_in(values(1)[0], atom->nangletypes);
+      opt.angle_type = type_in(value(), atom->nangletypes);
     } else if (key == "angles") {
-      const char *v = values(1)[0];
+      const char *v = value();
       if (!choose(v, {{"yes", true}, {"no", false}}, opt.angles))
         error->all(FLERR, "plantcell/create: angles = '{}' must be yes or no", v);
     } else if (key == "density") {
-      opt.density = positive(values(1)[0]);
+      opt.density = positive(value());
     } else if (key == "wall_density") {
-      opt.wall_density = positive(values(1)[0]);
+      opt.wall_density = positive(value());
     } else if (key == "thickness") {
-      opt.thickness = positive(values(1)[0]);
+      opt.thickness = positive(value());
     } else if (key == "jitter") {
       char **v = values(2);
       opt.jitter = utils::numeric(FLERR, v[0], false, lmp);
