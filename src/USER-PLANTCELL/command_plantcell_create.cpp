@@ -23,6 +23,7 @@
 #include "force.h"
 #include "irregular.h"
 #include "plantcell_compat.h"
+#include "plantcell_model.h"
 #include "special.h"
 
 #include <algorithm>
@@ -134,9 +135,67 @@ PlantCellCreate::Options PlantCellCreate::parse_options(int narg, char **arg)
   opt.center = {0.5 * (domain->boxlo[0] + domain->boxhi[0]),
                 0.5 * (domain->boxlo[1] + domain->boxhi[1])};
   parse_keywords(opt, iarg, narg, arg);
+  apply_fluid_model(opt);
   if (opt.wall_density <= 0.0) opt.wall_density = opt.density;
   check_options(opt);
   return opt;
+}
+
+/* ----------------------------------------------------------------------
+   pair_style plantcell/sph owns the slab thickness and the type roles: the scene takes them
+   from it (given ones must agree) and its turgid density from its equation of state; without
+   it, the keywords or 100, types 1 (fluid) and 2 (wall)
+------------------------------------------------------------------------- */
+
+void PlantCellCreate::apply_fluid_model(Options &opt)
+{
+  const FluidModel *fluid = find_fluid_model(lmp);
+  if (opt.turgor >= 0.0 && opt.density > 0.0)
+    error->all(FLERR, "plantcell/create: give the density or the turgor, not both");
+  if (!fluid) {
+    if (opt.turgor >= 0.0)
+      error->all(FLERR,
+                 "plantcell/create: turgor needs pair_style plantcell/sph defined before (its "
+                 "equation of state gives the density)");
+    if (opt.thickness < 0.0) opt.thickness = 100.0;
+    if (opt.fluid_type < 0) opt.fluid_type = 1;
+    if (opt.wall_type < 0) opt.wall_type = 2;
+    if (opt.density < 0.0) opt.density = 1.0;
+    return;
+  }
+  if (opt.thickness > 0.0)
+    check_owned(lmp, "plantcell/create", "thickness", opt.thickness, fluid->given_thickness());
+  opt.thickness = fluid->slab_thickness();
+  // the type of a role: the given one must have it; else the only type that has it
+  auto type_of = [&](int &type, Role role, const char *keyword) {
+    const char *name = role == FLUID ? "fluid" : "wall";
+    if (type > 0) {
+      if (fluid->role(type) != role)
+        error->all(FLERR,
+                   "plantcell/create: {} = {} is not a {} type of pair_style plantcell/sph "
+                   "(pair_coeff)",
+                   keyword, type, name);
+      return;
+    }
+    for (int t = 1; t <= atom->ntypes; t++)
+      if (fluid->role(t) == role) {
+        if (type > 0)
+          error->all(FLERR,
+                     "plantcell/create: types {} and {} are both {} types of pair_style "
+                     "plantcell/sph: choose one with {}",
+                     type, t, name, keyword);
+        type = t;
+      }
+    if (type < 0)
+      error->all(FLERR,
+                 "plantcell/create: pair_style plantcell/sph has no {} type (pair_coeff I I {} "
+                 "rho0 K)",
+                 name, name);
+  };
+  type_of(opt.fluid_type, FLUID, "fluid_type");
+  type_of(opt.wall_type, WALL, "wall_type");
+  if (opt.turgor >= 0.0) opt.density = fluid->density_at_turgor(opt.fluid_type, opt.turgor);
+  if (opt.density < 0.0) opt.density = 1.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -233,6 +292,12 @@ void PlantCellCreate::parse_keywords(Options &opt, int iarg, int narg, char **ar
       opt.wall_density = positive(value());
     } else if (key == "thickness") {
       opt.thickness = positive(value());
+    } else if (key == "turgor") {
+      const char *v = value();
+      opt.turgor = utils::numeric(FLERR, v, false, lmp);
+      if (opt.turgor < 0.0) error->all(FLERR, "plantcell/create: turgor = {} must be >= 0", v);
+    } else if (key == "resolution") {
+      opt.resolution = positive(value());
     } else if (key == "jitter") {
       char **v = values(2);
       opt.jitter = utils::numeric(FLERR, v[0], false, lmp);
@@ -278,7 +343,12 @@ void PlantCellCreate::check_options(const Options &opt)
 
 PlantCellCreate::CellTemplate PlantCellCreate::cell_template(const Options &opt)
 {
-  const int nwall = opt.nwall < 0 ? (opt.unit_cells ? UNIT_WALL : SINGLE_WALL) : opt.nwall;
+  // resolution f: every particle spacing x f
+  const double f = opt.resolution;
+  const int nwall =
+      (int) std::lround((opt.nwall < 0 ? (opt.unit_cells ? UNIT_WALL : SINGLE_WALL) : opt.nwall) / f);
+  const int nfluid_given = opt.nfluid < 0 ? -1 : (int) std::lround(opt.nfluid / (f * f));
+  const double spacing = opt.spacing > 0.0 ? f * opt.spacing : opt.spacing;
   if (opt.shape == CellShape::HEXAGON && nwall % 6)
     error->all(FLERR,
                "plantcell/create: a hexagonal cell needs a multiple of 6 wall particles "
@@ -288,8 +358,9 @@ PlantCellCreate::CellTemplate PlantCellCreate::cell_template(const Options &opt)
   const bool seed_count = opt.nfluid < 0 && opt.spacing < 0.0;
   CellTemplate cell;
   if (!opt.unit_cells) {
-    cell = make_template(opt.shape, nwall, opt.diameter, seed_count ? SINGLE_FLUID : opt.nfluid,
-                         opt.spacing, 0.0, opt.margin);
+    cell = make_template(opt.shape, nwall, opt.diameter,
+                         seed_count ? (int) std::lround(SINGLE_FLUID / (f * f)) : nfluid_given,
+                         spacing, 0.0, opt.margin);
   } else {
     // the unit cell has the total polygon area AND the total fluid area (hence fluid mass) of
     // CELLS_PER_UNIT single cells: its fluid region is the single cell's scaled by sqrt(7)
@@ -302,7 +373,8 @@ PlantCellCreate::CellTemplate PlantCellCreate::cell_template(const Options &opt)
     const double strip =
         unit_wall.apothem() - scale * fluid_edge_single;    // wall line to fluid edge
     cell = make_template(opt.shape, nwall, scale * opt.diameter,
-                         seed_count ? UNIT_FLUID : opt.nfluid, opt.spacing, strip, 0.5);
+                         seed_count ? (int) std::lround(UNIT_FLUID / (f * f)) : nfluid_given,
+                         spacing, strip, 0.5);
   }
   // slab masses: the fluid fills its region at the given density; a wall particle carries the
   // mass of a wall-spacing x fluid-spacing patch (comparable to a fluid particle's, so that it

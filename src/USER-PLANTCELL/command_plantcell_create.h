@@ -50,9 +50,12 @@ class PlantCellCreate : public Command {
     PlantCell::Vec2 center;
     double jitter = 0.0;
     int jitter_seed = 0;
-    int fluid_type = 1, wall_type = 2, bond_type = 1, angle_type = 1;
+    // types and thickness: -1 = not given (pair_style plantcell/sph's, or 1, 2 and 100)
+    int fluid_type = -1, wall_type = -1, bond_type = 1, angle_type = 1;
     bool angles;
-    double density = 1.0, wall_density = -1.0, thickness = 100.0;
+    double density = -1.0, wall_density = -1.0, thickness = -1.0;
+    double turgor = -1.0;        // density from the fluid model's equation of state at this turgor
+    double resolution = 1.0;     // particle spacing over the seed's: counts / f (wall), / f^2 (fluid)
   };
 
   // one cell of the scene, before jitter: wall ring and fluid positions about its centre
@@ -93,6 +96,7 @@ class PlantCellCreate : public Command {
   void check_box_and_atom_style();
   Options parse_options(int narg, char **arg);
   void parse_keywords(Options &, int iarg, int narg, char **arg);
+  void apply_fluid_model(Options &);
   void check_options(const Options &);
 
   CellTemplate cell_template(const Options &);

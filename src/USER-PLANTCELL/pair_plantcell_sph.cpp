@@ -627,6 +627,16 @@ void PairPlantCellSPH::set_slab_thickness(double t)
 }
 
 /* ----------------------------------------------------------------------
+   the type's equation of state as pair_coeff set it (also before init)
+------------------------------------------------------------------------- */
+
+double PairPlantCellSPH::density_at_turgor(int type, double p_gauge) const
+{
+  const TypeProps &t = types[type];
+  return EOS(eos_kind, t.rho0, t.bulk_modulus, p_background, gamma).density_gauge(p_gauge);
+}
+
+/* ----------------------------------------------------------------------
    pressure and P/rho^2 of every local and ghost atom, once per step
 ------------------------------------------------------------------------- */
 

@@ -58,6 +58,7 @@ class PairPlantCellSPH : public Pair, public PlantCell::FluidModel {
   }
   const double *pressure() const override { return atom_pressure; }
   double reference_density(int type) const override { return types[type].rho0; }
+  double density_at_turgor(int type, double p_gauge) const override;
   const PlantCell::PairRules &pair_rules() const override { return rules; }
   const NeighList *neighbor_list() const override { return external_list ? external_list : list; }
   void density_rate(double *rate, double lag) override;

@@ -28,8 +28,10 @@ struct LinearEOS {
   double pressure(double rho) const { return bulk_modulus * (rho / rho0 - 1.0) + p_background; }
   // dP/drho
   double sound_speed_sq(double) const { return bulk_modulus / rho0; }
-  // density at which the pressure is p (inverse law)
-  double density(double p) const { return rho0 * (1.0 + (p - p_background) / bulk_modulus); }
+  // density at which the pressure is p (inverse law), and at which it exceeds the background by
+  // p_gauge (a turgor)
+  double density(double p) const { return density_gauge(p - p_background); }
+  double density_gauge(double p_gauge) const { return rho0 * (1.0 + p_gauge / bulk_modulus); }
   double specific_energy(double rho) const
   {
     return bulk_modulus / rho0 * std::log(rho / rho0) +
@@ -47,9 +49,10 @@ struct TaitEOS {
   {
     return bulk_modulus / rho0 * std::pow(rho / rho0, gamma - 1.0);
   }
-  double density(double p) const
+  double density(double p) const { return density_gauge(p - p_background); }
+  double density_gauge(double p_gauge) const
   {
-    return rho0 * std::pow(1.0 + gamma * (p - p_background) / bulk_modulus, 1.0 / gamma);
+    return rho0 * std::pow(1.0 + gamma * p_gauge / bulk_modulus, 1.0 / gamma);
   }
   double specific_energy(double rho) const
   {
@@ -83,6 +86,10 @@ struct EOS {
   double density(double p) const
   {
     return kind == EOSKind::TAIT ? tait.density(p) : linear.density(p);
+  }
+  double density_gauge(double p_gauge) const
+  {
+    return kind == EOSKind::TAIT ? tait.density_gauge(p_gauge) : linear.density_gauge(p_gauge);
   }
   double specific_energy(double rho) const
   {

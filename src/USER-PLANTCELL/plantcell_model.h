@@ -67,8 +67,10 @@ class FluidModel {
   virtual Role role(int type) const = 0;
   // per-atom pressure (pressure units) of the last force evaluation, indexed like atom->x
   virtual const double *pressure() const = 0;
-  // reference density rho0 of an atom type (mass/volume)
+  // reference density rho0 of an atom type (mass/volume), and the density at which its pressure
+  // exceeds the background by p_gauge (a turgor; pressure units) by its equation of state
   virtual double reference_density(int type) const = 0;
+  virtual double density_at_turgor(int type, double p_gauge) const = 0;
   // the type-pair rules of the pair loops (plantcell_pairs.h) and the half list they run on
   // (valid after init)
   virtual const PairRules &pair_rules() const = 0;

@@ -11,19 +11,42 @@
 #include "plantcell_test.h"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <utility>
+#include <vector>
 
 using namespace PlantCellTest;
 
 namespace {
 const std::string source = PLANTCELL_SOURCE_DIR;
 
+// the drying example of a scene, with more fix plantcell/drying keywords (`drying`) and with
+// each (text, replacement) edit made to it (written to the test's folder and included)
+std::string example(const std::string &scene, const std::string &drying,
+                    const std::vector<std::pair<std::string, std::string>> &edits = {})
+{
+  std::ifstream in(source + "/examples/drying/in.drying_" + scene);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string input = text.str();
+  for (const auto &e : edits) {
+    const size_t at = input.find(e.first);
+    EXPECT_NE(at, std::string::npos) << e.first;
+    if (at != std::string::npos) input.replace(at, e.first.size(), e.second);
+  }
+  const std::string file = "in.drying_" + scene + ".edited";
+  if (rank() == 0) std::ofstream(file) << input;
+  MPI_Barrier(MPI_COMM_WORLD);
+  return "variable potentials index " + source + "/potentials\n"
+         "variable common index " + source + "/examples/common\n"
+         "variable drying index \"" + drying + "\"\ninclude " + file + "\n";
+}
+
+// two short stages (1.0, 0.8; 2 increments, capped at max_steps)
 std::string short_schedule(const std::string &scene, int max_steps)
 {
-  return "variable potentials index " + source + "/potentials/apple.plantcell\n"
-         "variable common index " + source + "/examples/common\n"
-         "variable max_steps index " + std::to_string(max_steps) + "\nvariable ramp index 2\n"
-         "variable schedule index \"1.0 0.8\"\n"
-         "include " + source + "/examples/drying/in.drying_" + scene + "\n";
+  return example(scene, "schedule 1.0 0.8 ramp 2 max_steps " + std::to_string(max_steps));
 }
 }    // namespace
 
@@ -52,15 +75,13 @@ TEST_F(DryingScenes, SevenCellsDryWithTheirCalibratedLaws)
 {
   command(short_schedule("sevencell", 800));
   EXPECT_EQ(evaluate("count(all)"), 5264.0);
-  EXPECT_EQ(evaluate("v_solids"), 0.48);
-  expect_sound_stage(0.48, 0.3);    // measured 0.54 (1 and 2 ranks)
+  expect_sound_stage(0.48, 0.3);    // the fix's default laws    // measured 0.54 (1 and 2 ranks)
 }
 
 TEST_F(DryingScenes, UnitCellDriesWithFixedNeighborhoods)
 {
   command(short_schedule("unitcell", 2000));
   EXPECT_EQ(evaluate("count(all)"), 1980.0);
-  EXPECT_EQ(evaluate("v_solids"), 0.49);
   EXPECT_NE(lmp->modify->find_fix("fn"), -1);    // FN-SPH neighbor mode by default
   // the heavier unit-cell particles are less damped: 2000 steps after a 2-increment ramp the
   // fluid still oscillates (dmin 0.25 there; 0.71 or more at the ends of the example's stages)
@@ -72,15 +93,12 @@ TEST_F(DryingScenes, UnitCellDriesWithFixedNeighborhoods)
 // wall_pressure own the wall carries 5.3 % more than P r T; mirrored, it carries the turgor
 TEST_F(DryingScenes, UnitCellWallCarriesTheTurgorWithTheMirroredWallPressure)
 {
-  const std::string turgid = "variable potentials index " + source +
-      "/potentials/apple.plantcell\nvariable common index " + source +
-      "/examples/common\nvariable schedule index 1.0\ninclude " + source +
-      "/examples/drying/in.drying_unitcell\n";
-  command("variable wall_pressure index mirror\n" + turgid);
+  command(example("unitcell", "schedule 1.0"));    // mirror: the pair style's default
   EXPECT_NEAR(row(1, TURGOR), 187.0, 2.0);    // kPa, the example's calibrated turgid state
   EXPECT_LT(std::fabs(row(1, CONSIST)), 0.01);    // 0.21 % measured
   lmp.reset(make_lammps(MPI_COMM_WORLD));
-  command("variable wall_pressure index own\n" + turgid);
+  command(example("unitcell", "schedule 1.0",
+                  {{"background ${p_background}", "background ${p_background} wall_pressure own"}}));
   EXPECT_GT(row(1, CONSIST), 0.03);    // 5.2 % measured (at 195 kPa)
 }
 
@@ -89,16 +107,15 @@ TEST_F(DryingScenes, UnitCellWallCarriesTheTurgorWithTheMirroredWallPressure)
 // adhesion's virial about the cell's centroid over its perimeter); without adhesion both vanish
 TEST_F(DryingScenes, SevenCellsWallBalanceIncludesTheNeighborLoad)
 {
-  const std::string turgid = "variable potentials index " + source +
-      "/potentials/apple.plantcell\nvariable common index " + source +
-      "/examples/common\nvariable schedule index 1.0\ninclude " + source +
-      "/examples/drying/in.drying_sevencell\n";
-  command(turgid);
+  command(example("sevencell", "schedule 1.0"));
   EXPECT_GT(row(1, NEIGHBOR_LOAD), 0.01);
   EXPECT_GT(row(1, CONSIST), 0.01);
   EXPECT_LT(std::fabs(row(1, CONSIST) - row(1, NEIGHBOR_LOAD)), 0.005);    // 0.3 % measured
   lmp.reset(make_lammps(MPI_COMM_WORLD));
-  command("variable adhesion index 0.0\n" + turgid);
+  // the adhesion law off (D = 0)
+  command(example("sevencell", "schedule 1.0",
+                  {{"protoplasm wall    # type 1 fluid, type 2 wall",
+                    "protoplasm wall\npair_coeff 2 2 adhesion 0.0 5.4 8.0 4 2"}}));
   EXPECT_EQ(row(1, NEIGHBOR_LOAD), 0.0);
   EXPECT_LT(std::fabs(row(1, CONSIST)), 0.005);
 }

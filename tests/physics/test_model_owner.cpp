@@ -58,7 +58,8 @@ TEST_F(ModelOwner, TypeRolesComeFromThePairStyle)
   command("uncompute wrong\ncompute h all plantcell/cell h 3.0");
   EXPECT_THAT(error_of("run 0"), HasSubstr("Compute plantcell/cell: h = 3 differs"));
   // without keywords the compute takes the roles and h from the pair style
-  command("uncompute h\ncompute roles all plantcell/cell\nrun 0");
+  command("uncompute h\ncompute roles all plantcell/cell\n"
+          "thermo_style custom step c_roles[11] c_roles[12]\nrun 0");
   EXPECT_EQ(evaluate("c_roles[12]"), 656.0);    // fluid particles of the cell
   EXPECT_EQ(evaluate("c_roles[11]"), 96.0);     // wall particles
 }

@@ -363,13 +363,16 @@ TEST_F(PairSPH, ParameterFileGivesTheSameForcesAsPairCoeff)
   command(deck + "run 0 post no");
   const auto f_file = peratom_by_tag("f", 0);
 
-  // the explicit equivalent of the file's values (doc/src/pair_plantcell_sph.rst)
+  // the explicit equivalent of the file's values (doc/src/pair_plantcell_sph.rst): its contact
+  // laws are for h = 6.563 um (reference_h) and scale with the deck's h = 3 um
   lmp.reset(make_lammps(MPI_COMM_WORLD));
   deck = test_cells_deck("pair_sph_cells.data", cells);
+  const double s = 3.0 / 6.563;
   deck.replace(deck.find("pair_coeff 1 1"), to - from,
-               "pair_coeff 1 1 fluid 1.0 1.9e4 viscosity 1.0\n"
-               "pair_coeff 2 2 wall 1.0 1.9e4 contact 5.0e5 4.3 4 2 adhesion 5.0e5 5.4 8.0 4 2\n"
-               "pair_coeff 1 2 viscosity 1.0 boundary 5.0e5 4.5 4 2\n");
+               fmt::format("pair_coeff 1 1 fluid 1.0 1.9e4 viscosity 1.0\n"
+                           "pair_coeff 2 2 wall 1.0 1.9e4 contact 5.0e5 {} 4 2 adhesion 5.0e5 {} {} "
+                           "4 2\npair_coeff 1 2 viscosity 1.0 boundary 5.0e5 {} 4 2\n",
+                           4.3 * s, 5.4 * s, 8.0 * s, 4.5 * s));
   command(deck + "run 0 post no");
   const auto f_explicit = peratom_by_tag("f", 0);
   double fmax = 0.0;

@@ -16,13 +16,14 @@ class ExtremeDrying : public LammpsTest {};
 TEST_F(ExtremeDrying, SingleCellToFivePercentMoisture)
 {
   const std::string source = PLANTCELL_SOURCE_DIR;
-  command("variable potentials index " + source + "/potentials/apple.plantcell\n"
+  command("variable potentials index " + source + "/potentials\n"
           "variable common index " + source + "/examples/common\n"
-          "variable schedule index \"1.0 0.8 0.6 0.4 0.2 0.1 0.05\"\nvariable nrun index 200000\n"
+          "variable drying index \"schedule 1.0 0.8 0.6 0.4 0.2 0.1 0.05\"\n"
+          "variable nrun index 200000\n"
           "include " + source + "/examples/drying/in.drying_singlecell");
   auto *fix = lmp->modify->fix[lmp->modify->find_fix("dry")];
   auto row = [&](int stage, int column) { return fix->compute_array(stage, column); };
-  const double solids = evaluate("v_solids");    // the example's calibrated 0.48
+  const double solids = 0.48;    // fix plantcell/drying's calibrated default
   for (int stage = 0; stage < 7; stage++) {
     SCOPED_TRACE("stage " + std::to_string(stage));
     EXPECT_EQ(row(stage, PlantCell::StageCol::LEAKS), 0.0);
