@@ -85,7 +85,7 @@ constexpr CellColumnInfo CELL_COLUMNS[CellCol::COUNT] = {
      Reduction::MEAN_FLUID},
     {{"neigh_none", "", "fluid particles without interactions within 2h"}, Reduction::SUM},
     {{"fluid_fill", "",
-      "fluid volume sum m/(rho T) over the cell volume A (about 1: masses fit the slab thickness)"},
+      "fluid volume sum m/(rho T) over the cell area A (below 1 by the fluid-free margin at the wall)"},
      Reduction::MEAN_RING},
 };
 
