@@ -452,7 +452,7 @@ double BondPlantCellWall::timestep_limit()
   for (size_t n = 0; n < owners.size(); n++) {
     double l_ref, k_ref;
     reference(types[n], owners[n], partners[n], l_ref, k_ref);
-    const double mi = atom_mass(lmp, owners[n]);
+    const double mi = inertial_mass(lmp, owners[n]);
     const double mj = found[n].mass;
     const tagint cell = atom->molecule_flag ? atom->molecule[owners[n]] : 0;
     dt = MIN(dt, spring_timestep(stiffness_factor(cell) * k_ref, mi, mj));

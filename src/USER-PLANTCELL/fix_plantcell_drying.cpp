@@ -84,7 +84,7 @@ enum CommStage { COMM_MASS, COMM_RHO };
 // the keywords' settings before the stage control exists
 struct Settings {
   std::vector<double> schedule{1.0, 0.8, 0.6, 0.4, 0.2};
-  double ke_tol = 1e-3, area_tol = 1e-5;
+  double ke_tol = 1e-3, area_tol = 1e-5, force_tol = HUGE_VAL;
   bigint max_steps = 50000;
   int ramp = 20;
 };
@@ -93,7 +93,7 @@ struct Settings {
 /* ----------------------------------------------------------------------
    fix ID group plantcell/drying cell CELL_ID [schedule x1 x2 ...] [solids S]
        [thickness plane|isotropic] [contraction C] [stiffening K] [every N]
-       [ke_tol F] [area_tol F] [max_steps N] [ramp M] [virial_correction yes|no]
+       [ke_tol F] [area_tol F] [force_tol F] [max_steps N] [ramp M] [virial_correction yes|no]
        [cell_rate v_NAME] [file NAME]
 ------------------------------------------------------------------------- */
 
@@ -168,6 +168,10 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
       set.area_tol = utils::numeric(FLERR, value("area_tol"), false, lmp);
       if (set.area_tol <= 0.0)
         error->all(FLERR, "Fix plantcell/drying: area_tol {} must be > 0", set.area_tol);
+    } else if (key == "force_tol") {
+      set.force_tol = utils::numeric(FLERR, value("force_tol"), false, lmp);
+      if (!(set.force_tol > 0.0) || !std::isfinite(set.force_tol))
+        error->all(FLERR, "Fix plantcell/drying: force_tol {} must be > 0", set.force_tol);
     } else if (key == "max_steps") {
       set.max_steps = utils::bnumeric(FLERR, value("max_steps"), false, lmp);
       if (set.max_steps <= 0)
@@ -207,7 +211,8 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
                "Fix plantcell/drying: max_steps {} leaves no relaxation after the ramp of "
                "{} increments every {} steps",
                set.max_steps, set.ramp, nevery);
-  control = StageControl(set.schedule, set.ramp, set.max_steps, set.ke_tol, set.area_tol);
+  control = StageControl(set.schedule, set.ramp, set.max_steps, set.ke_tol, set.area_tol,
+                         set.force_tol);
 
   vector_flag = 1;
   size_vector = StageCol::COUNT;
@@ -581,7 +586,7 @@ void FixPlantCellDrying::end_of_step()
     error->all(FLERR, "Fix plantcell/drying: stage {} (x = {}): the kinetic energy is {}",
                control.stage() + 1, control.schedule()[control.stage()], ke);
   const StageControl::Outcome outcome =
-      control.check(update->ntimestep - stage_start, ke, area);
+      control.check(update->ntimestep - stage_start, ke, area, force_residual(m));
   if (outcome != StageControl::RELAXING) finish_stage(outcome == StageControl::CONVERGED);
 }
 
@@ -700,6 +705,7 @@ void FixPlantCellDrying::fill_row(bool converged, StageReport::Row &row)
   // balance of a cell in a cluster is consistency = neighbor_load, of a lone cell 0
   // (+ 0.0: no -0 in the rows when the load is 0 and the turgor negative)
   row[S::NEIGHBOR_LOAD] = force_theory != 0.0 ? neighbor_tension() / force_theory + 0.0 : 0.0;
+  row[S::RESIDUAL] = force_residual(m);
   for (int c = 0; c < S::COUNT; c++)
     if (!std::isfinite(row[c]))
       error->all(FLERR,
@@ -849,6 +855,30 @@ double FixPlantCellDrying::group_mass()
       local += atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
   MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
   return total;
+}
+
+/* ----------------------------------------------------------------------
+   the force residual: the largest in-plane force on an atom over the force that a pressure of
+   the fluid's magnitude (the mean absolute fluid pressure, at least the ambient one) exerts on
+   one particle spacing s of the slab, p T s. At a mechanical equilibrium it vanishes; in a
+   moving fluid it is of order 1 (the pressure of neighbors does not cancel). With fix viscous
+   the damping force is part of f (creep against it looks balanced): the kinetic-energy test
+   catches that motion.
+------------------------------------------------------------------------- */
+
+double FixPlantCellDrying::force_residual(const double *m)
+{
+  double local = 0.0, largest;
+  const double *const *f = atom->f;
+  for (int i = 0; i < atom->nlocal; i++)
+    local = MAX(local, f[i][0] * f[i][0] + f[i][1] * f[i][1]);
+  MPI_Allreduce(&local, &largest, 1, MPI_DOUBLE, MPI_MAX, world);
+  const double ngroup = (double) group->count(igroup);
+  const double spacing =
+      ngroup > 0 ? std::sqrt(std::fabs(m[CellCol::AREA]) * m[CellCol::RING] / ngroup) : 0.0;
+  const double pressure = MAX(std::fabs(m[CellCol::PRESSURE]), ambient);
+  const double scale = pressure * fluid->slab_thickness() * spacing;
+  return scale > 0.0 ? std::sqrt(largest) / scale : HUGE_VAL;
 }
 
 /* ----------------------------------------------------------------------

@@ -99,6 +99,7 @@ class FixPlantCellDrying : public Fix {
   void summation_densities(std::vector<double> &out);
   double group_mass();
   double kinetic_energy();
+  double force_residual(const double *);
   double min_pair_distance();
   tagint max_molecule() const;
 };

@@ -35,9 +35,11 @@
 #include "pair.h"
 #include "plantcell_compat.h"
 #include "plantcell_model.h"
+#include "plantcell_relax.h"
 #include "update.h"
 
 #include <cstring>
+#include <string>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -46,22 +48,56 @@ using namespace FixConst;
 
 FixPlantCellIntegrate::FixPlantCellIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), scheme(MIDPOINT), fluid(nullptr), half_kick(nullptr),
-    drho_start(nullptr), rate(nullptr), nmax_rate(0)
+    drho_start(nullptr), rate(nullptr), nmax_rate(0), fire(nullptr), wall_inertia(1.0)
 {
-  if (narg != 3 && narg != 5)
-    error->all(FLERR,
-               "Illegal fix plantcell/integrate command: expected 'fix ID group "
-               "plantcell/integrate [scheme midpoint|predictor]'");
-  if (narg == 5) {
-    if (strcmp(arg[3], "scheme") != 0)
-      error->all(FLERR, "Fix plantcell/integrate: unknown keyword '{}' (scheme)", arg[3]);
-    if (strcmp(arg[4], "midpoint") == 0)
-      scheme = MIDPOINT;
-    else if (strcmp(arg[4], "predictor") == 0)
-      scheme = PREDICTOR;
-    else
-      error->all(FLERR, "Fix plantcell/integrate: scheme '{}' must be midpoint or predictor",
-                 arg[4]);
+  // fix ID group plantcell/integrate [scheme midpoint|predictor] [relax none|fire]
+  //     [alpha A] [delay N] [wall_inertia F]
+  double alpha_start = 0.1;
+  int delay = 5;
+  bool fire_given = false, fire_option = false;
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (key != "scheme" && key != "relax" && key != "alpha" && key != "delay" &&
+        key != "wall_inertia")
+      error->all(FLERR,
+                 "Fix plantcell/integrate: unknown keyword '{}' (scheme, relax, alpha, delay, "
+                 "wall_inertia)",
+                 key);
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Fix plantcell/integrate: keyword {} needs a value", key);
+    const std::string value = arg[iarg + 1];
+    if (key == "scheme") {
+      if (value == "midpoint")
+        scheme = MIDPOINT;
+      else if (value == "predictor")
+        scheme = PREDICTOR;
+      else
+        error->all(FLERR, "Fix plantcell/integrate: scheme '{}' must be midpoint or predictor",
+                   value);
+    } else if (key == "relax") {
+      if (value != "none" && value != "fire")
+        error->all(FLERR, "Fix plantcell/integrate: relax '{}' must be none or fire", value);
+      fire_given = value == "fire";
+    } else if (key == "alpha") {
+      alpha_start = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(alpha_start > 0.0 && alpha_start < 1.0))
+        error->all(FLERR, "Fix plantcell/integrate: alpha {} must be in (0, 1)", value);
+      fire_option = true;
+    } else if (key == "wall_inertia") {
+      wall_inertia = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(wall_inertia >= 1.0 && wall_inertia <= 1e4))
+        error->all(FLERR, "Fix plantcell/integrate: wall_inertia {} must be in [1, 1e4]", value);
+    } else {
+      delay = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (delay < 0) error->all(FLERR, "Fix plantcell/integrate: delay {} must be >= 0", value);
+      fire_option = true;
+    }
+  }
+  if (fire_option && !fire_given)
+    error->all(FLERR, "Fix plantcell/integrate: alpha and delay are options of relax fire");
+  if (fire_given) {
+    fire = new PlantCell::FireControl(alpha_start, delay);
+    restart_global = 1;
   }
   if (!atom->rho_flag || !atom->vest_flag)
     error->all(FLERR, "Fix plantcell/integrate requires atom_style sph (or hybrid ... sph)");
@@ -81,6 +117,7 @@ FixPlantCellIntegrate::~FixPlantCellIntegrate()
   memory->destroy(half_kick);
   memory->destroy(drho_start);
   memory->destroy(rate);
+  delete fire;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -104,6 +141,13 @@ void FixPlantCellIntegrate::init()
     error->all(FLERR,
                "Fix plantcell/integrate requires pair_style plantcell/sph (its continuity sums "
                "advance the density)");
+  if (!fluid && wall_inertia != 1.0)
+    error->all(FLERR,
+               "Fix plantcell/integrate: wall_inertia needs pair_style plantcell/sph (it gives "
+               "the types their wall role)");
+  inertia.assign(atom->ntypes + 1, 1.0);
+  for (int t = 1; t <= atom->ntypes; t++)
+    if (fluid && fluid->role(t) == PlantCell::WALL) inertia[t] = wall_inertia;
   reset_dt();
 }
 
@@ -137,7 +181,7 @@ void FixPlantCellIntegrate::initial_integrate(int)
   const bool predictor = scheme == PREDICTOR;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
+    const double dtfm = dtf / ((rmass ? rmass[i] : mass[type[i]]) * inertia[type[i]]);
     if (predictor) {
       // the density the forces see predicted to the full step
       drho_start[i] = drho[i];
@@ -194,11 +238,69 @@ void FixPlantCellIntegrate::final_integrate()
   const bool predictor = scheme == PREDICTOR;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
+    const double dtfm = dtf / ((rmass ? rmass[i] : mass[type[i]]) * inertia[type[i]]);
     // predictor: the trapezoidal density replaces the full Euler step of the prediction
     if (predictor) rho[i] += dtf * (drho[i] - drho_start[i]);
     for (int d = 0; d < 3; d++) v[i][d] += dtfm * f[i][d];
   }
+  if (fire) steer();
+}
+
+/* ----------------------------------------------------------------------
+   relax fire: the FIRE velocity control of the group after the step (plantcell_relax.h)
+------------------------------------------------------------------------- */
+
+void FixPlantCellIntegrate::steer()
+{
+  double **v = atom->v;
+  const double *const *f = atom->f;
+  const int *mask = atom->mask;
+  double local[3] = {0.0, 0.0, 0.0}, global[3];
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int d = 0; d < 3; d++) {
+      local[0] += f[i][d] * v[i][d];
+      local[1] += v[i][d] * v[i][d];
+      local[2] += f[i][d] * f[i][d];
+    }
+  }
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
+  const PlantCell::FireControl::Mix mix = fire->step(global[0], global[1], global[2]);
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int d = 0; d < 3; d++) v[i][d] = mix.v_scale * v[i][d] + mix.f_scale * f[i][d];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   relax fire: its state (alpha, the downhill count), so that a restart continues identically
+------------------------------------------------------------------------- */
+
+void FixPlantCellIntegrate::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const PlantCell::FireControl::State s = fire->state();
+  const double buf[3] = {s.alpha, (double) s.n_downhill, (double) s.stops};
+  const int size = sizeof(buf);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(buf, sizeof(double), 3, fp);
+}
+
+void FixPlantCellIntegrate::restart(char *raw)
+{
+  if (!fire) return;    // the restarted run relaxes otherwise
+  const double *buf = reinterpret_cast<const double *>(raw);
+  fire->restore({buf[0], (long long) buf[1], (long long) buf[2]});
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixPlantCellIntegrate::inertia_factor(int type) const
+{
+  if (wall_inertia == 1.0) return 1.0;
+  // also before init() (the pair style's time-step check may come first): from the roles
+  const PlantCell::FluidModel *model = PlantCell::find_fluid_model(lmp);
+  return model && model->role(type) == PlantCell::WALL ? wall_inertia : 1.0;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -18,13 +18,17 @@ FixStyle(plantcell/integrate,FixPlantCellIntegrate);
 
 #include "fix.h"
 
+#include "plantcell_model.h"
+
+#include <vector>
+
 namespace PlantCell {
-class FluidModel;
+class FireControl;
 }
 
 namespace LAMMPS_NS {
 
-class FixPlantCellIntegrate : public Fix {
+class FixPlantCellIntegrate : public Fix, public PlantCell::InertiaModel {
  public:
   FixPlantCellIntegrate(class LAMMPS *, int, char **);
   ~FixPlantCellIntegrate() override;
@@ -36,6 +40,9 @@ class FixPlantCellIntegrate : public Fix {
   void final_integrate() override;
   void reset_dt() override;
   double memory_usage() override;
+  void write_restart(FILE *) override;
+  double inertia_factor(int type) const override;
+  void restart(char *) override;
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -54,6 +61,10 @@ class FixPlantCellIntegrate : public Fix {
   double *drho_start;    // drho(t) of the step (predictor)
   double *rate;          // drho/dt over the drift, local + ghost atoms
   int nmax_rate;
+  PlantCell::FireControl *fire;    // relax fire, else null
+  void steer();
+  double wall_inertia;            // inertia over mass of the wall types
+  std::vector<double> inertia;    // per type (1..ntypes), from the fluid model's roles at init
 };
 
 }    // namespace LAMMPS_NS

@@ -41,6 +41,7 @@
 #include "neighbor.h"
 #include "plantcell_compat.h"
 #include "plantcell_gradient.h"
+#include "plantcell_reference.h"
 #include "plantcell_timestep.h"
 #include "update.h"
 
@@ -998,7 +999,7 @@ void PairPlantCellSPH::check_timestep()
     local[0] = MAX(local[0], eos[t].sound_speed_sq(atom->rho[i]));
     const double *vi = atom->v[i];
     local[1] = MAX(local[1], vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]);
-    local[2] = MAX(local[2], -(atom->rmass_flag ? atom->rmass[i] : atom->mass[t]));
+    local[2] = MAX(local[2], -inertial_mass(lmp, i));
   }
   double global[3];
   MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MAX, world);

@@ -94,7 +94,7 @@ struct StageCol {
   enum : int {
     STAGE, MOISTURE, AREA_RATIO, DIAMETER_RATIO, PERIMETER_RATIO, ROUNDNESS_RATIO, ELONGATION,
     COMPACTNESS, TURGOR, DENSITY, CONSISTENCY, LEAKS, MIN_DISTANCE, NEIGH_MAX, MASS_RATIO,
-    THICKNESS, STEPS, CONVERGED, WALL_TIME, NEIGHBOR_LOAD, COUNT
+    THICKNESS, STEPS, CONVERGED, WALL_TIME, NEIGHBOR_LOAD, RESIDUAL, COUNT
   };
 };
 
@@ -122,6 +122,9 @@ constexpr ColumnInfo STAGE_COLUMNS[StageCol::COUNT] = {
     {"neighbor_load", "",
      "share of the wall tension carried by the other cells' forces (cell mean of their virial "
      "about the centroid over the perimeter, over F_theory)"},
+    {"residual", "",
+     "force residual: largest force on an atom over p T s (p the fluid's absolute pressure, s the "
+     "particle spacing); 0 at a mechanical equilibrium"},
 };
 
 }    // namespace PlantCell

@@ -89,12 +89,16 @@ inline int first_stage_beyond_dry(const std::vector<double> &schedule, double ra
 }
 
 // Stage convergence: the kinetic energy has decayed below `ke_tolerance` times its largest value
-// in the stage, and the tracked metric changed by less than `metric_tolerance` (relative) over
-// the last check interval. Never a fixed step count alone.
+// in the stage, the tracked metric changed by less than `metric_tolerance` (relative) over the
+// last check interval, and the force residual (the largest force on an atom over the force a
+// pressure of the fluid's magnitude puts on one particle spacing) is below `force_tolerance`:
+// a mechanical equilibrium, not only a slow or momentarily stopped motion. Never a fixed step
+// count alone; a non-finite value never converges.
 class StageConvergence {
  public:
-  StageConvergence(double ke_tolerance, double metric_tolerance) :
-      ke_tol(ke_tolerance), metric_tol(metric_tolerance)
+  StageConvergence(double ke_tolerance, double metric_tolerance,
+                   double force_tolerance = HUGE_VAL) :
+      ke_tol(ke_tolerance), metric_tol(metric_tolerance), force_tol(force_tolerance)
   {
   }
   void start()
@@ -103,7 +107,7 @@ class StageConvergence {
     have_metric = false;
   }
   // feed one check; returns true when converged
-  bool update(double kinetic_energy, double metric)
+  bool update(double kinetic_energy, double metric, double residual = 0.0)
   {
     if (kinetic_energy > ke_peak) ke_peak = kinetic_energy;
     bool settled = false;
@@ -113,7 +117,7 @@ class StageConvergence {
     }
     previous_metric = metric;
     have_metric = true;
-    return settled && kinetic_energy <= ke_tol * ke_peak;
+    return settled && kinetic_energy <= ke_tol * ke_peak && residual < force_tol;
   }
   double peak() const { return ke_peak; }
   // the state between checks, so that a restart continues a stage identically
@@ -130,7 +134,7 @@ class StageConvergence {
   }
 
  private:
-  double ke_tol, metric_tol;
+  double ke_tol, metric_tol, force_tol;
   double ke_peak = 0.0, previous_metric = 0.0;
   bool have_metric = false;
 };
@@ -145,8 +149,9 @@ class StageControl {
   enum Outcome { RELAXING, CONVERGED, CAPPED };
 
   StageControl(const std::vector<double> &schedule, int ramp, long long max_steps,
-               double ke_tolerance, double metric_tolerance) :
-      x(schedule), increments(ramp), cap(max_steps), convergence(ke_tolerance, metric_tolerance)
+               double ke_tolerance, double metric_tolerance, double force_tolerance = HUGE_VAL) :
+      x(schedule), increments(ramp), cap(max_steps),
+      convergence(ke_tolerance, metric_tolerance, force_tolerance)
   {
   }
   const std::vector<double> &schedule() const { return x; }
@@ -172,9 +177,9 @@ class StageControl {
     return true;
   }
   // one check of the relaxation after the ramp, `steps` into the stage
-  Outcome check(long long steps, double kinetic_energy, double metric)
+  Outcome check(long long steps, double kinetic_energy, double metric, double residual = 0.0)
   {
-    if (convergence.update(kinetic_energy, metric)) return CONVERGED;
+    if (convergence.update(kinetic_energy, metric, residual)) return CONVERGED;
     return steps >= cap ? CAPPED : RELAXING;
   }
   // enter the next stage (its ramp starts with next_increment())

@@ -12,6 +12,8 @@
 #include "error.h"
 #include "force.h"
 #include "lammps.h"
+#include "fix.h"
+#include "modify.h"
 #include "pair.h"
 
 #include <cmath>
@@ -26,6 +28,14 @@ FluidModel *find_fluid_model(LAMMPS *lmp)
   if (!pair) return nullptr;
   if (auto model = dynamic_cast<FluidModel *>(pair)) return model;
   return dynamic_cast<FluidModel *>(lmp->force->pair_match("plantcell/sph", 1));
+}
+
+InertiaModel *find_inertia_model(LAMMPS *lmp)
+{
+  Modify *modify = lmp->modify;
+  for (int i = 0; i < modify->nfix; i++)
+    if (auto model = dynamic_cast<InertiaModel *>(modify->fix[i])) return model;
+  return nullptr;
 }
 
 void check_owned(LAMMPS *lmp, const std::string &command, const std::string &what, double given,

@@ -153,6 +153,20 @@ class CellMetrics {
   virtual const RingTopology &rings() = 0;
 };
 
+// fix plantcell/integrate ... wall_inertia F: the inertia of an atom type relative to its mass
+// (heavier walls for quasi-static relaxation: statics unchanged, the wall springs' stable time
+// step lifted); the stable-time-step estimates use the inertial mass
+class InertiaModel {
+ protected:
+  ~InertiaModel() = default;    // not deleted through the interface
+
+ public:
+  virtual double inertia_factor(int type) const = 0;
+};
+
+// the integrator's inertia model; nullptr if there is none (inertia = mass)
+InertiaModel *find_inertia_model(LAMMPS_NS::LAMMPS *lmp);
+
 // the fluid model of the run: pair_style plantcell/sph itself or its (single) sub-style of pair
 // hybrid; nullptr if there is none
 FluidModel *find_fluid_model(LAMMPS_NS::LAMMPS *lmp);

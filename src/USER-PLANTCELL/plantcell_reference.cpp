@@ -104,10 +104,12 @@ double *ReferenceStore::insert(int i, const tagint *keys)
 
 /* ---------------------------------------------------------------------- */
 
-double PlantCell::atom_mass(LAMMPS *lmp, int i)
+double PlantCell::inertial_mass(LAMMPS *lmp, int i)
 {
   Atom *atom = lmp->atom;
-  return atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+  const double mass = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+  const InertiaModel *inertia = find_inertia_model(lmp);
+  return inertia ? mass * inertia->inertia_factor(atom->type[i]) : mass;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -134,7 +136,7 @@ void fill_owned(int n, char *buf, void *ptr)
     if (j < 0 || j >= atom->nlocal) continue;
     rec[r].found = 1.0;
     for (int d = 0; d < 3; d++) rec[r].x[d] = atom->x[j][d];
-    rec[r].mass = atom_mass(lmp, j);
+    rec[r].mass = inertial_mass(lmp, j);
   }
 }
 
@@ -151,7 +153,7 @@ std::vector<AtomRecord> PlantCell::fetch_atoms(LAMMPS *lmp, const std::vector<ta
     const int j = atom->map(tags[n]);
     if (j >= 0 && j < atom->nlocal) {
       for (int d = 0; d < 3; d++) out[n].x[d] = atom->x[j][d];
-      out[n].mass = atom_mass(lmp, j);
+      out[n].mass = inertial_mass(lmp, j);
     } else {
       missing.push_back({(double) tags[n], 0.0, {0.0, 0.0, 0.0}, 0.0});
       where.push_back(n);

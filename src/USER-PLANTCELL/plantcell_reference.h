@@ -78,14 +78,16 @@ class ReferenceStore : protected LAMMPS_NS::Pointers {
 // ghosts. Positions are the owners' (wrapped) coordinates: use minimum-image displacements.
 struct AtomRecord {
   double x[3];
-  double mass;
+  double mass;    // inertial mass (inertial_mass)
 };
 std::vector<AtomRecord> fetch_atoms(LAMMPS_NS::LAMMPS *lmp,
                                     const std::vector<LAMMPS_NS::tagint> &tags,
                                     const std::string &style);
 
-// mass of local atom i (per-atom rmass if the atom style has it, else per-type mass)
-double atom_mass(LAMMPS_NS::LAMMPS *lmp, int i);
+// inertial mass of local atom i: its mass (per-atom rmass if the atom style has it, else
+// per-type mass) times the integrator's inertia factor of its type (InertiaModel); what the
+// stable time steps of springs depend on
+double inertial_mass(LAMMPS_NS::LAMMPS *lmp, int i);
 
 // The stiffness part of a wall style's coeff line, "<k_name> k" or "modulus E_w t T" at arg[1..]:
 // either k > 0 (modulus 0) or the modulus and wall thickness t, both > 0, and optionally the

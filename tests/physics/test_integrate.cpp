@@ -114,13 +114,31 @@ TEST_F(Integrate, BadInput)
   lmp.reset(make_lammps(MPI_COMM_WORLD));
   command("units micro\natom_style sph\nregion box block 0 10 0 10 0 10\ncreate_box 1 box");
   EXPECT_THAT(error_of("fix i all plantcell/integrate extra"),
-              ::testing::HasSubstr("plantcell/integrate [scheme midpoint|predictor]'"));
+              ::testing::HasSubstr("unknown keyword 'extra'"));
+  EXPECT_THAT(error_of("fix i all plantcell/integrate relax"),
+              ::testing::HasSubstr("keyword relax needs a value"));
   EXPECT_THAT(error_of("fix i all plantcell/integrate density midpoint"),
-              ::testing::HasSubstr("unknown keyword 'density' (scheme)"));
+              ::testing::HasSubstr("unknown keyword 'density' (scheme, relax, alpha, delay, "
+                                   "wall_inertia)"));
+  EXPECT_THAT(error_of("fix i all plantcell/integrate relax quench"),
+              ::testing::HasSubstr("relax 'quench' must be none or fire"));
+  EXPECT_THAT(error_of("fix i all plantcell/integrate relax fire alpha 1.5"),
+              ::testing::HasSubstr("alpha 1.5 must be in (0, 1)"));
+  EXPECT_THAT(error_of("fix i all plantcell/integrate relax fire delay -1"),
+              ::testing::HasSubstr("delay -1 must be >= 0"));
+  EXPECT_THAT(error_of("fix i all plantcell/integrate alpha 0.2"),
+              ::testing::HasSubstr("alpha and delay are options of relax fire"));
+  EXPECT_THAT(error_of("fix i all plantcell/integrate wall_inertia 0.5"),
+              ::testing::HasSubstr("wall_inertia 0.5 must be in [1, 1e4]"));
+  EXPECT_THAT(error_of("fix i all plantcell/integrate wall_inertia 1e300"),
+              ::testing::HasSubstr("wall_inertia 1e300 must be in [1, 1e4]"));
   EXPECT_THAT(error_of("fix i all plantcell/integrate scheme euler"),
               ::testing::HasSubstr("scheme 'euler' must be midpoint or predictor"));
   command("mass 1 1.0\ncreate_atoms 1 single 5 5 5\npair_style zero 1.0\npair_coeff * *\n"
           "fix i all plantcell/integrate");
   EXPECT_THAT(error_of("run 0 post no"),
               ::testing::HasSubstr("requires pair_style plantcell/sph"));
+  command("unfix i\nfix i all plantcell/integrate scheme predictor wall_inertia 4");
+  EXPECT_THAT(error_of("run 0 post no"),
+              ::testing::HasSubstr("wall_inertia needs pair_style plantcell/sph"));
 }
