@@ -18,15 +18,18 @@ region          box block 0 \$(${nx}*v_pitch) 0 \$(${ny}*v_pitch*sqrt(3)/2) -0.5
 create_box      2 box bond/types 1 angle/types 1
 variable        t0 equal time
 timer           full
-plantcell/create tissue ${nx} ${ny} periodic yes pitch \${pitch}
-pair_style      zero 14.0
+# geometry only: pair_style zero (no fluid model: plantcell/create's defaults, density
+# 1 pg/um^3, slab thickness 100 um, types 1 fluid and 2 wall; the compute's h)
+pair_style      zero 14.0                     # um, ghost cutoff > 2h + skin
 pair_coeff      * *
+plantcell/create tissue ${nx} ${ny} periodic yes pitch \${pitch}
 bond_style      zero
-bond_coeff      * 5.351479
+bond_coeff      * 5.351479                    # um, the wall spacing
 angle_style     zero
 angle_coeff     *
-compute         cell all plantcell/cell h 6.563
-thermo_style    custom step atoms bonds c_cell[22] c_cell[1] c_cell[23] c_cell[26] cpu
+compute         cell all plantcell/cell h 6.563    # um
+# cells with a wall ring, mean area (um^2), total leaks, mean interactions within 2h
+thermo_style    custom step atoms bonds c_cell[22] c_cell[1] c_cell[21] c_cell[25] cpu
 run             0
 IN
 cd "$dir"

@@ -23,7 +23,7 @@ metrics against X/X0, seven cells and unit cell, ours beside the seed's).
 
 Matrices:
   --quick    coarse resolution only plus the default seven-cell Verlet run as reference (a few
-             minutes; CI smoke use: tests/CMakeLists.txt runs it as bench:quick)
+             minutes; CI smoke use: tests/CMakeLists.txt runs it as bench:drying_quick)
   --full     (default) seven cells and unit cell at coarse (1.5), default (1) and fine (0.67)
              spacing in every mode (APS not at fine: O(N^2)), and clusters of 19 and 91 real
              cells and of 7 and 19 unit cells with the Verlet list and FN; about 1 h on 2 cores
@@ -60,6 +60,11 @@ MODES = ["aps", "cll", "verlet", "fn"]
 # --scaling: every stage 2 us (4 ramp increments 0.4 us apart + 0.4 us of relaxation) instead of
 # the examples' 16 us: the cost per step of every stage, not relaxed metrics
 SCALING_VARS = {"ramp": "4", "stage_time": "2.0"}
+# names of a run's settings that are fix plantcell/drying keywords: they go to the inputs as one
+# -var drying "keyword value ..." (appended to the fix, so they override its values); the other
+# names are input variables (-var NAME VALUE)
+DRYING_KEYWORDS = {"schedule", "solids", "contraction", "stiffening", "thickness", "ramp",
+                   "ke_tol", "area_tol", "max_steps", "every", "virial_correction"}
 FULL_STAGE_TIME = 16.0    # us, the examples' stage (step cap)
 
 
@@ -148,11 +153,10 @@ def execute(run, out_dir, lmp):
     os.makedirs(folder, exist_ok=True)
     cmd = [lmp, "-in", run.input, "-log", "log.lammps", "-screen", "none",
            "-var", "common", os.path.join(EXAMPLES, "common"),
-           "-var", "potentials", os.path.join(REPO, "potentials", "apple.plantcell"),
+           "-var", "potentials", os.path.join(REPO, "potentials"),
            "-var", "rings", str(run.rings), "-var", "resolution", str(RESOLUTIONS[run.res]),
            "-var", "neighbor_mode", run.mode]
-    for k, v in {**run.extra, **(run.variant[1] if run.variant else {})}.items():
-        cmd += ["-var", k, v]
+    cmd += input_variables({**run.extra, **(run.variant[1] if run.variant else {})})
     if run.ranks > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(run.ranks)] + cmd
     proc = subprocess.run(cmd, cwd=folder, capture_output=True, text=True, check=False)
@@ -162,6 +166,19 @@ def execute(run, out_dir, lmp):
         tail = "\n".join((text or proc.stdout + proc.stderr).splitlines()[-15:])
         raise RuntimeError(f"{run.label} failed ({' '.join(cmd)}):\n{tail}")
     return collect(run, out_dir)
+
+
+def input_variables(settings):
+    """-var arguments: input variables as they are, fix plantcell/drying keywords as -var drying"""
+    args, keywords = [], []
+    for k, v in settings.items():
+        if k in DRYING_KEYWORDS:
+            keywords += [k, str(v)]
+        else:
+            args += ["-var", k, str(v)]
+    if keywords:
+        args += ["-var", "drying", " ".join(keywords)]
+    return args
 
 
 def collect(run, out_dir):

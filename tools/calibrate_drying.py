@@ -47,18 +47,30 @@ c 0.15, t_bend 3 um (0.95 %); with those laws at the final time step and turgor:
 2.7 %); sevencell s 0.52, c 0.16 (4.64 %; adhesion 0 and 2e6 fJ: 4.66, 4.64 %); unitcell s 0.53,
 c 0.15, t_bend 4 um (1.51 %).
 
+Since 18 Dec 2026 the drying laws are fix plantcell/drying keywords, no longer input variables:
+a gridded NAME that is a keyword of the fix (solids, contraction, stiffening, thickness, ramp,
+ke_tol, area_tol, max_steps, every, virial_correction) reaches the input as -var drying
+"NAME VALUE ..." (appended to the fix, it overrides the input's value); any other NAME is an
+index variable of the input (turgor, dt, stage_time, resolution, rings, neighbor_mode; unitcell
+also nwall). The wall (t_w, t_bend), adhesion and damping (gamma) of the results above are
+written in the inputs now: to grid them, copy the input and make them index variables.
+
 Usage: tools/calibrate_drying.py [--scene sevencell] [--var NAME V1 V2 ...]... [--max-steps N]
+                                 [--keep DIR]
   e.g. tools/calibrate_drying.py --scene sevencell --var solids 0.5 0.52 --var contraction 0.16
-Any input variable of the scene can be gridded (solids, contraction, adhesion, stiffening,
-t_w, gamma, ...); the other variables keep the input's defaults.
+Without --var: one run with the input's defaults (one evaluation of the objective). Every run
+is made in a scratch folder (--keep DIR: in DIR, kept), so the committed stage CSVs of
+examples/drying stay as they are.
 """
 import argparse
 import csv
 import itertools
 import math
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -70,6 +82,9 @@ SEED_SEVEN_CELLS = {    # seed Table 2: x -> (A/A0, D/D0, P/P0, R/R0)
     0.2: (0.6091, 0.8301, 0.8811, 0.8876),
 }
 NAMES = ("A/A0", "D/D0", "P/P0", "R/R0")
+# fix plantcell/drying keywords (one value each): passed as -var drying "keyword value ..."
+DRYING_KEYWORDS = {"solids", "contraction", "stiffening", "thickness", "ramp", "ke_tol",
+                   "area_tol", "max_steps", "every", "virial_correction"}
 FITTED = {"singlecell": ("A/A0", "P/P0", "R/R0"), "sevencell": NAMES, "unitcell": NAMES}
 
 
@@ -86,15 +101,56 @@ def reference(scene, path):
     return {x: tuple(float(rows[x][n]) for n in NAMES) for x in SEED_SEVEN_CELLS}
 
 
-def run(lmp, scene, variables, max_steps):
-    args = [lmp, "-in", f"in.drying_{scene}", "-log", "none", "-screen", "none"]
-    if max_steps is not None:
-        args += ["-var", "max_steps", str(max_steps)]
+def lammps_args(scene, variables, max_steps):
+    """the command line of one run: input variables as -var NAME VALUE, the fix's keywords
+    gathered into -var drying"""
+    args = ["-in", os.path.join(EXAMPLE, f"in.drying_{scene}"), "-log", "log.lammps",
+            "-screen", "none", "-var", "common", os.path.join(REPO, "examples", "common"),
+            "-var", "potentials", os.path.join(REPO, "potentials")]
+    keywords = []
     for k, v in variables.items():
-        args += ["-var", k, str(v)]
+        if k in DRYING_KEYWORDS:
+            keywords += [k, str(v)]
+        else:
+            args += ["-var", k, str(v)]
+    if max_steps is not None:
+        keywords += ["max_steps", str(max_steps)]
+    if keywords:
+        args += ["-var", "drying", " ".join(keywords)]
+    return args
+
+
+def index_variables(scene):
+    """the names an input takes from the command line: its index variables (and its includes')"""
+    names = set()
+    paths = [os.path.join(EXAMPLE, f"in.drying_{scene}")]
+    common = os.path.join(REPO, "examples", "common")
+    paths += [os.path.join(common, f) for f in sorted(os.listdir(common))]
+    for path in paths:
+        with open(path) as f:
+            for line in f:
+                words = line.split()
+                if len(words) >= 3 and words[0] == "variable" and words[2] == "index":
+                    names.add(words[1])
+    return names
+
+
+def run(lmp, scene, variables, max_steps, keep=None):
+    folder = keep or tempfile.mkdtemp(prefix=f"calibrate_{scene}_")
+    os.makedirs(folder, exist_ok=True)
     start = time.time()
-    subprocess.run(args, cwd=EXAMPLE, check=True)
-    return read_rows(os.path.join(EXAMPLE, f"drying_{scene}.csv")), time.time() - start
+    try:
+        proc = subprocess.run([lmp] + lammps_args(scene, variables, max_steps), cwd=folder,
+                              capture_output=True, text=True, check=False)
+        if proc.returncode != 0:
+            log = os.path.join(folder, "log.lammps")
+            tail = open(log).read().splitlines()[-10:] if os.path.exists(log) else []
+            sys.exit(f"run {variables} failed ({proc.returncode}):\n" + "\n".join(tail)
+                     + proc.stderr[-2000:])
+        return read_rows(os.path.join(folder, f"drying_{scene}.csv")), time.time() - start
+    finally:
+        if not keep:
+            shutil.rmtree(folder, ignore_errors=True)
 
 
 def errors(rows, ref):
@@ -117,15 +173,24 @@ def main():
     p.add_argument("--reference", default=os.path.join(EXAMPLE, "drying_sevencell.csv"),
                    help="unitcell: our seven-cell stage CSV")
     p.add_argument("--lmp", default=os.path.join(REPO, "build", "lammps", "lmp"))
+    p.add_argument("--keep", default=None, metavar="DIR",
+                   help="run in DIR and keep its outputs (log, CSV, dump; the last point's)")
     a = p.parse_args()
     ref = reference(a.scene, a.reference)
     fitted = FITTED[a.scene]
     names = [v[0] for v in a.var]
+    known = index_variables(a.scene) - {"drying"}
+    unknown = [n for n in names if n not in DRYING_KEYWORDS and n not in known]
+    if unknown:
+        # LAMMPS would define them and never read them: the grid would vary nothing
+        p.error(f"in.drying_{a.scene} has no input variable or fix keyword {', '.join(unknown)} "
+                f"(fix keywords: {', '.join(sorted(DRYING_KEYWORDS))}; index variables: "
+                f"{', '.join(sorted(known))})")
     grids = [v[1:] for v in a.var]
     best = None
     for point in itertools.product(*grids):
         variables = dict(zip(names, point))
-        rows, seconds = run(a.lmp, a.scene, variables, a.max_steps)
+        rows, seconds = run(a.lmp, a.scene, variables, a.max_steps, a.keep)
         err = errors(rows, ref)
         worst, rms = objective(err, fitted)
         label = " ".join(f"{k} {v}" for k, v in variables.items()) or "defaults"

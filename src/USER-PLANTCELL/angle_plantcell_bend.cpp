@@ -39,7 +39,7 @@ using namespace PlantCell;
 using MathConst::MY_PI;
 
 static const char *const COEFF_SYNTAX =
-    "'angle_coeff N k_b <k_b> | modulus <E_w> <t> <T>  [rest <theta0 (degrees)>|geometry]'";
+    "'angle_coeff N k_b <k_b> | modulus <E_w> <t> [<T>] [rest <theta0 (degrees)>|geometry]'";
 
 /* ---------------------------------------------------------------------- */
 

@@ -41,7 +41,7 @@ using namespace LAMMPS_NS;
 using namespace PlantCell;
 
 static const char *const COEFF_SYNTAX =
-    "'bond_coeff N k_s <k_s> | modulus <E_w> <t> <T>  [rest <l0>|geometry] [prestretch <lambda>] "
+    "'bond_coeff N k_s <k_s> | modulus <E_w> <t> [<T>] [rest <l0>|geometry] [prestretch <lambda>] "
     "[damping <gamma>]'";
 
 /* ---------------------------------------------------------------------- */
