@@ -74,9 +74,12 @@ if ! grep -q . "$list" && [ ! -s "$srcdir/sources.list.d/plantcell-src.list" ]; 
 fi
 [ -s "$list" ] || rm -f "$list"
 
-# A private apt configuration: the system's own lists are not touched.
+# A private apt configuration: the system's own lists are not touched. No dpkg status either:
+# with Debian's `lammps` binary package installed, apt-get source would look for the installed
+# version's source in the other suite and fail.
 aptopts=(-o "Dir::Etc::SourceList=/dev/null" -o "Dir::Etc::SourceParts=$srcdir/sources.list.d"
-         -o "Dir::State::Lists=$srcdir/lists" -o "APT::Sandbox::User=root")
+         -o "Dir::State::Lists=$srcdir/lists" -o "Dir::State::status=/dev/null"
+         -o "APT::Sandbox::User=root")
 echo "fetch-lammps: apt-get update (deb-src, private lists in $srcdir)" >&2
 $SUDO apt-get "${aptopts[@]}" update -qq >&2
 mkdir -p "$dest"
