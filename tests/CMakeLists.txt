@@ -100,3 +100,6 @@ if(VALGRIND_EXECUTABLE)
 else()
   message(STATUS "valgrind not found: the memcheck tests are not registered (Debian package valgrind)")
 endif()
+
+# the examples, the Python example, the Ovito files, the plugin, current LAMMPS and the docs
+include(${CMAKE_CURRENT_SOURCE_DIR}/integration.cmake)

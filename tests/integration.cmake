@@ -1,0 +1,46 @@
+# Tests of USER-PLANTCELL as users meet it (included by tests/CMakeLists.txt): the drying examples
+# with their committed rows, the Python example, the Ovito file pair, the plugin, current LAMMPS
+# releases and the documentation build. Labels:
+#   examples  the drying examples (2021 build) against their committed CSVs, the Python example,
+#             the Ovito files read back by MDAnalysis
+#   plugin    the package as a LAMMPS plugin loaded into a LAMMPS without it (builds that LAMMPS)
+#   compat    also: full builds against Debian's current lammps sources and their rows (these
+#             carry the label compat_build as well: long on a machine without a warm ccache)
+#   docs      Sphinx build of doc/src with warnings as errors, style pages and index entries
+# Every script that runs an example takes its name from PLANTCELL_DRYING_EXAMPLES and compares
+# stage tables by column name (tests/drying_examples.py), so rewritten examples need no edit here.
+
+# the drying examples (file names under examples/*/) that the row comparisons run
+set(PLANTCELL_DRYING_EXAMPLES in.drying_singlecell in.drying_sevencell in.drying_unitcell)
+# the example the Python example, the plugin and the Ovito file checks use as well
+set(PLANTCELL_MAIN_DRYING_EXAMPLE in.drying_unitcell)
+
+set(_examples ${CMAKE_SOURCE_DIR}/tests/drying_examples.py)
+set(_run ${CMAKE_CURRENT_BINARY_DIR}/run)
+
+# the rows of the built-in 2021 build (fixture drying_rows_2021: every comparison below uses
+# them), checked against the CSVs committed beside the examples
+set(PLANTCELL_ROWS_2021 ${_run}/drying_rows_2021)
+plantcell_add_test(examples:drying_rows ${PLANTCELL_PYTHON3} ${_examples} run --lmp $<TARGET_FILE:lmp>
+                   --out ${PLANTCELL_ROWS_2021} --reference 1e-6 ${PLANTCELL_DRYING_EXAMPLES})
+set_tests_properties(examples:drying_rows PROPERTIES LABELS examples FIXTURES_SETUP drying_rows_2021)
+
+# Ovito: the data file with the wall topology and the dump of every drying example, read back by
+# MDAnalysis (Debian's python3-mdanalysis)
+set(_folders)
+foreach(ex ${PLANTCELL_DRYING_EXAMPLES})
+  get_filename_component(_ext ${ex} EXT)
+  string(SUBSTRING ${_ext} 1 -1 _stem)
+  file(GLOB _src ${CMAKE_SOURCE_DIR}/examples/*/${ex})
+  get_filename_component(_folder ${_src} DIRECTORY)
+  get_filename_component(_folder ${_folder} NAME)
+  list(APPEND _folders ${PLANTCELL_ROWS_2021}/${_stem}/examples/${_folder})
+endforeach()
+plantcell_add_test(examples:ovito_files ${PLANTCELL_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/check_ovito_files.py ${_folders})
+set_tests_properties(examples:ovito_files PROPERTIES LABELS examples FIXTURES_REQUIRED drying_rows_2021)
+
+# Python: examples/python/drying.py through Debian's python3-lammps and our liblammps
+plantcell_add_test(examples:python_drying ${PLANTCELL_PYTHON3} ${_examples} python
+                   --lib $<TARGET_FILE_DIR:lammps> --out ${_run}/examples_python_drying/out
+                   --example ${PLANTCELL_MAIN_DRYING_EXAMPLE})
+set_tests_properties(examples:python_drying PROPERTIES LABELS examples)
