@@ -18,6 +18,10 @@ declare -A need=(
   [valgrind]=/usr/bin/valgrind
   [python3]=/usr/bin/python3
   [python3-matplotlib]=/usr/lib/python3/dist-packages/matplotlib/__init__.py
+  [python3-numpy]=/usr/lib/python3/dist-packages/numpy/__init__.py
+  [python3-lammps]=/usr/lib/python3/dist-packages/lammps/core.py          # examples/python
+  [python3-mdanalysis]=/usr/lib/python3/dist-packages/MDAnalysis/__init__.py   # Ovito file check
+  [python3-sphinx]=/usr/lib/python3/dist-packages/sphinx/__init__.py       # doc build test
 )
 missing=()
 for pkg in "${!need[@]}"; do
