@@ -44,3 +44,10 @@ plantcell_add_test(examples:python_drying ${PLANTCELL_PYTHON3} ${_examples} pyth
                    --lib $<TARGET_FILE_DIR:lammps> --out ${_run}/examples_python_drying/out
                    --example ${PLANTCELL_MAIN_DRYING_EXAMPLE})
 set_tests_properties(examples:python_drying PROPERTIES LABELS examples)
+
+# the documentation: Sphinx (Debian's python3-sphinx, doc/conf.py) with warnings as errors,
+# LAMMPS's own pages taken from the tree we build against; every style of `lmp -h` has a page
+# with an index entry and is in Packages_plantcell.rst (tests/check_docs.py)
+plantcell_add_test(docs:sphinx ${PLANTCELL_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/check_docs.py
+                   --lmp $<TARGET_FILE:lmp> --lammps-doc ${LAMMPS_ROOT}/doc/src --out ${_run}/docs_sphinx/html)
+set_tests_properties(docs:sphinx PROPERTIES LABELS docs)
