@@ -18,8 +18,9 @@ is a measured time and never compared.
   drying_examples.py python --lib DIR --out DIR [--rtol R] [--python PY] [--example in.EXAMPLE]
       runs examples/python/drying.py and compares the stage table it read through the library
       interface (stages_python.csv) with the CSV the fix wrote in the same run; checks its plot.
-  drying_examples.py run ... --reference RTOL  also compares each CSV with the CSV of the same
-      name beside the example in the repository (its committed reference rows), if there is one.
+  drying_examples.py run ... --reference RTOL [--against DIR]  also compares each CSV with the CSV
+      of the same name beside the example in the repository (its committed reference rows, if
+      there is one), or in DIR. An lmp path that does not exist: exit 77 (CTest: skipped).
 """
 import argparse
 import csv
@@ -144,7 +145,8 @@ def main():
     r.add_argument("--out", required=True)
     r.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
     r.add_argument("--reference", type=float, metavar="RTOL",
-                   help="compare with the committed CSV beside each example")
+                   help="compare with the committed CSV beside each example (or in --against)")
+    r.add_argument("--against", metavar="DIR", help="the reference CSVs are DIR/<example>.csv")
     r.add_argument("examples", nargs="+")
     p = sub.add_parser("python")
     p.add_argument("--lib", required=True)
@@ -159,16 +161,20 @@ def main():
     args = ap.parse_args()
 
     if args.cmd == "run":
+        lmp = args.lmp.split()
+        if os.sep in lmp[0] and not os.path.exists(lmp[0]):
+            print(f"{lmp[0]} does not exist (its build was skipped?): skipped")
+            return 77
         os.makedirs(args.out, exist_ok=True)
         ok = True
         for ex in args.examples:
             path, seconds = run_example(args.lmp.split(), ex, args.out, args.plugin, args.var)
             _, rows = read_table(path)
             print(f"{os.path.basename(ex)}: {len(rows)} stage rows in {seconds:.1f} s -> {path}")
-            ref = os.path.join(os.path.dirname(example_path(ex)), os.path.basename(path))
-            if args.reference is not None and os.path.exists(ref):
-                ok &= compare_tables(path, ref, args.reference, label="  against the committed "
-                                     f"{os.path.relpath(ref, REPO)}: ")[0]
+            ref = os.path.join(args.against or os.path.dirname(example_path(ex)), os.path.basename(path))
+            if args.reference is not None and (os.path.exists(ref) or args.against):
+                what = f"against {ref}" if args.against else f"against the committed {os.path.relpath(ref, REPO)}"
+                ok &= compare_tables(path, ref, args.reference, label=f"  {what}: ")[0]
         return 0 if ok else 1
     if args.cmd == "python":
         shutil.rmtree(args.out, ignore_errors=True)

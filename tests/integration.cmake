@@ -51,3 +51,36 @@ set_tests_properties(examples:python_drying PROPERTIES LABELS examples)
 plantcell_add_test(docs:sphinx ${PLANTCELL_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/check_docs.py
                    --lmp $<TARGET_FILE:lmp> --lammps-doc ${LAMMPS_ROOT}/doc/src --out ${_run}/docs_sphinx/html)
 set_tests_properties(docs:sphinx PROPERTIES LABELS docs)
+
+# the plugin: a LAMMPS with PLUGIN + SPH + MOLECULE and without this package (Debian's own lmp
+# has neither PLUGIN nor SPH), built from the same tree (ccache keeps rebuilds short), the
+# plugin built by plugin/CMakeLists.txt, and the main drying example run with `plugin load`:
+# rows equal to the built-in package's
+set(_plugin ${CMAKE_CURRENT_BINARY_DIR}/plugin)
+plantcell_add_test(plugin:host_lammps ${CMAKE_SOURCE_DIR}/tools/build-plugin.sh --host ${_plugin}/host ${LAMMPS_ROOT})
+set_tests_properties(plugin:host_lammps PROPERTIES LABELS plugin FIXTURES_SETUP plugin_host RUN_SERIAL ON)
+plantcell_add_test(plugin:build ${CMAKE_SOURCE_DIR}/tools/build-plugin.sh ${_plugin}/so -D LAMMPS_ROOT=${LAMMPS_ROOT})
+set_tests_properties(plugin:build PROPERTIES LABELS plugin FIXTURES_SETUP plugin_so)
+plantcell_add_test(plugin:drying ${PLANTCELL_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/check_plugin.py
+                   --host ${_plugin}/host/lmp --plugin ${_plugin}/so/plantcellplugin.so --out ${_run}/plugin_drying/out
+                   --rows ${PLANTCELL_ROWS_2021} ${PLANTCELL_MAIN_DRYING_EXAMPLE})
+set_tests_properties(plugin:drying PROPERTIES LABELS plugin
+                     FIXTURES_REQUIRED "plugin_host;plugin_so;drying_rows_2021")
+
+# current LAMMPS: full builds of lmp with this package against Debian's newer lammps sources
+# (trixie: 4 Feb 2025; sid: the newest, 4 Jul 2026 when this was written), then the drying
+# examples on each, rows against the 2021 build's within a relative 1e-6 of each column's
+# largest magnitude. Skipped (exit 77) where the source cannot be fetched. The builds take long
+# on a machine without a warm ccache (label compat_build; .ci/run runs every label).
+foreach(suite trixie sid)
+  set(_lmp ${CMAKE_CURRENT_BINARY_DIR}/compat/${suite}/lammps/lmp)
+  plantcell_add_test(compat:build-${suite} ${CMAKE_SOURCE_DIR}/tools/build-compat.sh ${suite}
+                     ${CMAKE_CURRENT_BINARY_DIR}/compat/${suite})
+  set_tests_properties(compat:build-${suite} PROPERTIES LABELS "compat;compat_build" SKIP_RETURN_CODE 77
+                       FIXTURES_SETUP compat_${suite} RUN_SERIAL ON)
+  plantcell_add_test(compat:drying-${suite} ${PLANTCELL_PYTHON3} ${_examples} run --lmp ${_lmp}
+                     --out ${_run}/compat_drying-${suite}/rows --reference 1e-6 --against ${PLANTCELL_ROWS_2021}
+                     ${PLANTCELL_DRYING_EXAMPLES})
+  set_tests_properties(compat:drying-${suite} PROPERTIES LABELS "compat;compat_build" SKIP_RETURN_CODE 77
+                       FIXTURES_REQUIRED "compat_${suite};drying_rows_2021")
+endforeach()

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Full build of lmp with USER-PLANTCELL against Debian's lammps source of another suite (trixie =
+# LAMMPS 4 Feb 2025, sid = the newest), without the test programs; prints the lmp path last.
+#   tools/build-compat.sh SUITE BUILD_DIR
+# Exit 77 (CTest: skipped) when this machine cannot fetch that suite's source. Used by the CTest
+# tests compat:build-SUITE (tests/integration.cmake); ccache makes a rebuild take a minute or two.
+set -euo pipefail
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+suite="$1"
+build="$2"
+tree=$("$repo/tools/fetch-lammps.sh" "$suite" | tail -n 1) || { echo "no lammps source for $suite: skipped"; exit 77; }
+echo "build-compat: $suite = LAMMPS $(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$tree/src/version.h") ($tree)"
+start=$(date +%s)
+PLANTCELL_BUILD_DIR="$build" "$repo/tools/build.sh" -D LAMMPS_ROOT="$tree" -D PLANTCELL_TESTS=off \
+  > "$build.log" 2>&1 || { tail -n 60 "$build.log"; echo "build-compat: build failed (log $build.log)"; exit 1; }
+echo "build-compat: built in $(( $(date +%s) - start )) s (log $build.log)"
+"$build/lammps/lmp" -h | sed -n '/^Installed packages:/,/^List of individual/p' | grep -q "USER-PLANTCELL" \
+  || { echo "build-compat: $build/lammps/lmp does not list USER-PLANTCELL"; exit 1; }
+echo "$build/lammps/lmp"
