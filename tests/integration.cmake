@@ -12,7 +12,8 @@
 
 # the drying examples (file names under examples/*/) that the row comparisons run
 set(PLANTCELL_DRYING_EXAMPLES in.drying_singlecell in.drying_sevencell in.drying_unitcell)
-# the example the Python example, the plugin and the Ovito file checks use as well
+# the one example that the Python example and the plugin test run (the Ovito check reads the
+# files of every example above)
 set(PLANTCELL_MAIN_DRYING_EXAMPLE in.drying_unitcell)
 
 set(_examples ${CMAKE_SOURCE_DIR}/tests/drying_examples.py)
@@ -73,7 +74,7 @@ set_tests_properties(plugin:drying PROPERTIES LABELS plugin
 # largest magnitude. Skipped (exit 77) where the source cannot be fetched. The builds take long
 # on a machine without a warm ccache (label compat_build; .ci/run runs every label).
 foreach(suite trixie sid)
-  set(_lmp ${CMAKE_CURRENT_BINARY_DIR}/compat/${suite}/lammps/lmp)
+  set(_lmp ${CMAKE_CURRENT_BINARY_DIR}/compat/${suite}/lmp)
   plantcell_add_test(compat:build-${suite} ${CMAKE_SOURCE_DIR}/tools/build-compat.sh ${suite}
                      ${CMAKE_CURRENT_BINARY_DIR}/compat/${suite})
   set_tests_properties(compat:build-${suite} PROPERTIES LABELS "compat;compat_build" SKIP_RETURN_CODE 77

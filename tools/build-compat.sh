@@ -3,7 +3,7 @@
 # LAMMPS 4 Feb 2025, sid = the newest), without the test programs; prints the lmp path last.
 #   tools/build-compat.sh SUITE BUILD_DIR
 # Exit 77 (CTest: skipped) when this machine cannot fetch that suite's source. Used by the CTest
-# tests compat:build-SUITE (tests/integration.cmake); ccache makes a rebuild take a minute or two.
+# tests compat:build-SUITE (tests/integration.cmake); BUILD_DIR/lmp is the result.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 suite="$1"
@@ -14,6 +14,11 @@ start=$(date +%s)
 PLANTCELL_BUILD_DIR="$build" "$repo/tools/build.sh" -D LAMMPS_ROOT="$tree" -D PLANTCELL_TESTS=off \
   > "$build.log" 2>&1 || { tail -n 60 "$build.log"; echo "build-compat: build failed (log $build.log)"; exit 1; }
 echo "build-compat: built in $(( $(date +%s) - start )) s (log $build.log)"
-"$build/lammps/lmp" -h | sed -n '/^Installed packages:/,/^List of individual/p' | grep -q "USER-PLANTCELL" \
-  || { echo "build-compat: $build/lammps/lmp does not list USER-PLANTCELL"; exit 1; }
-echo "$build/lammps/lmp"
+# LAMMPS 2021 puts lmp into the LAMMPS sub-build, current LAMMPS into the top build folder; the
+# tests run $build/lmp
+lmp="$build/lammps/lmp"
+[ -x "$lmp" ] || lmp="$build/lmp"
+[ "$lmp" = "$build/lmp" ] || ln -sf "$lmp" "$build/lmp"
+"$lmp" -h | sed -n '/^Installed packages:/,/^List of individual/p' | grep -q "USER-PLANTCELL" \
+  || { echo "build-compat: $lmp does not list USER-PLANTCELL"; exit 1; }
+echo "$lmp"

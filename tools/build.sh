@@ -12,4 +12,7 @@ if [ ! -f "$build/CMakeCache.txt" ] || [ $# -gt 0 ]; then
   cmake -S "$repo" -B "$build" -D CMAKE_BUILD_TYPE="${PLANTCELL_BUILD_TYPE:-Release}" "$@"
 fi
 cmake --build "$build" -j "$jobs"
-echo "build: lmp is $build/lammps/lmp"
+# LAMMPS 2021 puts lmp into the LAMMPS sub-build (build/lammps/lmp), current LAMMPS into build/
+lmp="$build/lammps/lmp"
+[ -x "$lmp" ] || lmp="$build/lmp"
+echo "build: lmp is $lmp"
