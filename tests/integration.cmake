@@ -54,11 +54,14 @@ plantcell_add_test(docs:sphinx ${PLANTCELL_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/ch
 set_tests_properties(docs:sphinx PROPERTIES LABELS docs)
 
 # the plugin: a LAMMPS with PLUGIN + SPH + MOLECULE and without this package (Debian's own lmp
-# has neither PLUGIN nor SPH), built from the same tree (ccache keeps rebuilds short), the
+# has neither PLUGIN nor SPH), built from the same tree once per machine (kept in
+# ~/.cache/plantcell/plugin-host, it holds nothing of this repository; 14 min of CPU, measured
+# 28 min wall while two other builds ran), the
 # plugin built by plugin/CMakeLists.txt, and the main drying example run with `plugin load`:
 # rows equal to the built-in package's
 set(_plugin ${CMAKE_CURRENT_BINARY_DIR}/plugin)
-plantcell_add_test(plugin:host_lammps ${CMAKE_SOURCE_DIR}/tools/build-plugin.sh --host ${_plugin}/host ${LAMMPS_ROOT})
+plantcell_add_test(plugin:host_lammps ${CMAKE_SOURCE_DIR}/tools/build-plugin.sh --link ${_plugin}/host
+                   --host cache ${LAMMPS_ROOT})
 set_tests_properties(plugin:host_lammps PROPERTIES LABELS plugin FIXTURES_SETUP plugin_host RUN_SERIAL ON)
 plantcell_add_test(plugin:build ${CMAKE_SOURCE_DIR}/tools/build-plugin.sh ${_plugin}/so -D LAMMPS_ROOT=${LAMMPS_ROOT})
 set_tests_properties(plugin:build PROPERTIES LABELS plugin FIXTURES_SETUP plugin_so)

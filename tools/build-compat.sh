@@ -6,6 +6,7 @@
 # tests compat:build-SUITE (tests/integration.cmake); BUILD_DIR/lmp is the result.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$repo}"    # clones elsewhere share ccache hits
 suite="$1"
 build="$2"
 tree=$("$repo/tools/fetch-lammps.sh" "$suite" | tail -n 1) || { echo "no lammps source for $suite: skipped"; exit 77; }
