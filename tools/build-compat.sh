@@ -12,6 +12,7 @@ build="$2"
 tree=$("$repo/tools/fetch-lammps.sh" "$suite" | tail -n 1) || { echo "no lammps source for $suite: skipped"; exit 77; }
 echo "build-compat: $suite = LAMMPS $(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$tree/src/version.h") ($tree)"
 start=$(date +%s)
+mkdir -p "$(dirname "$build")"    # the log sits beside the build folder
 PLANTCELL_BUILD_DIR="$build" "$repo/tools/build.sh" -D LAMMPS_ROOT="$tree" -D PLANTCELL_TESTS=off \
   > "$build.log" 2>&1 || { tail -n 60 "$build.log"; echo "build-compat: build failed (log $build.log)"; exit 1; }
 echo "build-compat: built in $(( $(date +%s) - start )) s (log $build.log)"

@@ -44,7 +44,7 @@ if [ "$build" = cache ]; then
   build="${PLANTCELL_CACHE:-$HOME/.cache/plantcell}/plugin-host/$(basename "$root")-$key"
   if [ -x "$build/lmp" ] && "$build/lmp" -h | grep -q "^PLUGIN\| PLUGIN"; then
     echo "build-plugin: cached host $build/lmp" >&2
-    [ -z "$link" ] || ln -sfn "$build" "$link"
+    [ -z "$link" ] || { mkdir -p "$(dirname "$link")"; ln -sfn "$build" "$link"; }
     echo "$build/lmp"
     exit 0
   fi
@@ -53,5 +53,5 @@ start=$(date +%s)
 cmake -S "$root/cmake" -B "$build" "${options[@]}" "${launcher[@]}" >&2
 cmake --build "$build" -j "$jobs" >&2
 echo "build-plugin: host built in $(( $(date +%s) - start )) s" >&2
-[ -z "$link" ] || ln -sfn "$build" "$link"
+[ -z "$link" ] || { mkdir -p "$(dirname "$link")"; ln -sfn "$build" "$link"; }
 echo "$build/lmp"

@@ -48,20 +48,20 @@ using namespace FixConst;
 
 FixPlantCellIntegrate::FixPlantCellIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), scheme(MIDPOINT), fluid(nullptr), half_kick(nullptr),
-    drho_start(nullptr), rate(nullptr), nmax_rate(0), fire(nullptr), wall_inertia(1.0)
+    drho_start(nullptr), rate(nullptr), nmax_rate(0), fire(nullptr), fire_parts(PARTS_ALL), wall_inertia(1.0)
 {
   // fix ID group plantcell/integrate [scheme midpoint|predictor] [relax none|fire]
-  //     [alpha A] [delay N] [wall_inertia F]
+  //     [alpha A] [delay N] [parts all|role|cell] [wall_inertia F]
   double alpha_start = 0.1;
   int delay = 5;
   bool fire_given = false, fire_option = false;
   for (int iarg = 3; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
-    if (key != "scheme" && key != "relax" && key != "alpha" && key != "delay" &&
+    if (key != "scheme" && key != "relax" && key != "alpha" && key != "delay" && key != "parts" &&
         key != "wall_inertia")
       error->all(FLERR,
                  "Fix plantcell/integrate: unknown keyword '{}' (scheme, relax, alpha, delay, "
-                 "wall_inertia)",
+                 "parts, wall_inertia)",
                  key);
     if (iarg + 1 >= narg)
       error->all(FLERR, "Fix plantcell/integrate: keyword {} needs a value", key);
@@ -83,6 +83,16 @@ FixPlantCellIntegrate::FixPlantCellIntegrate(LAMMPS *lmp, int narg, char **arg) 
       if (!(alpha_start > 0.0 && alpha_start < 1.0))
         error->all(FLERR, "Fix plantcell/integrate: alpha {} must be in (0, 1)", value);
       fire_option = true;
+    } else if (key == "parts") {
+      if (value == "all")
+        fire_parts = PARTS_ALL;
+      else if (value == "role")
+        fire_parts = PARTS_ROLE;
+      else if (value == "cell")
+        fire_parts = PARTS_CELL;
+      else
+        error->all(FLERR, "Fix plantcell/integrate: parts '{}' must be all, role or cell", value);
+      fire_option = true;
     } else if (key == "wall_inertia") {
       wall_inertia = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(wall_inertia >= 1.0 && wall_inertia <= 1e4))
@@ -94,7 +104,9 @@ FixPlantCellIntegrate::FixPlantCellIntegrate(LAMMPS *lmp, int narg, char **arg) 
     }
   }
   if (fire_option && !fire_given)
-    error->all(FLERR, "Fix plantcell/integrate: alpha and delay are options of relax fire");
+    error->all(FLERR, "Fix plantcell/integrate: alpha, delay and parts are options of relax fire");
+  if (fire_parts == PARTS_CELL && !atom->molecule_flag)
+    error->all(FLERR, "Fix plantcell/integrate: parts cell needs molecule IDs (the cells)");
   if (fire_given) {
     fire = new PlantCell::FireControl(alpha_start, delay);
     restart_global = 1;
@@ -145,9 +157,17 @@ void FixPlantCellIntegrate::init()
     error->all(FLERR,
                "Fix plantcell/integrate: wall_inertia needs pair_style plantcell/sph (it gives "
                "the types their wall role)");
+  if (fire && fire_parts != PARTS_ALL && !fluid)
+    error->all(FLERR,
+               "Fix plantcell/integrate: parts role and cell need pair_style plantcell/sph (it "
+               "gives the types their roles)");
   inertia.assign(atom->ntypes + 1, 1.0);
+  wall_type.assign(atom->ntypes + 1, 0);
   for (int t = 1; t <= atom->ntypes; t++)
-    if (fluid && fluid->role(t) == PlantCell::WALL) inertia[t] = wall_inertia;
+    if (fluid && fluid->role(t) == PlantCell::WALL) {
+      inertia[t] = wall_inertia;
+      wall_type[t] = 1;
+    }
   reset_dt();
 }
 
@@ -254,20 +274,41 @@ void FixPlantCellIntegrate::steer()
 {
   double **v = atom->v;
   const double *const *f = atom->f;
-  const int *mask = atom->mask;
-  double local[3] = {0.0, 0.0, 0.0}, global[3];
+  const int *mask = atom->mask, *type = atom->type;
+  const tagint *molecule = atom->molecule;
+  // the part of an atom: one for all, or its role (fluid 0, wall 1), or its cell's and role's
+  int nparts = 1;
+  if (fire_parts == PARTS_ROLE) nparts = 2;
+  if (fire_parts == PARTS_CELL) {
+    tagint local_max = 0, cells;
+    for (int i = 0; i < atom->nlocal; i++) local_max = MAX(local_max, molecule[i]);
+    MPI_Allreduce(&local_max, &cells, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+    nparts = 2 * (int) (cells + 1);    // molecule 0: atoms outside a cell
+  }
+  if ((int) fires.size() != nparts) fires.assign(nparts, *fire);
+  auto part = [&](int i) {
+    if (fire_parts == PARTS_ALL) return 0;
+    const int role = wall_type[type[i]];
+    return fire_parts == PARTS_ROLE ? role : 2 * (int) molecule[i] + role;
+  };
+  sums.assign(3 * nparts, 0.0);
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    double *sum = &sums[3 * part(i)];
     for (int d = 0; d < 3; d++) {
-      local[0] += f[i][d] * v[i][d];
-      local[1] += v[i][d] * v[i][d];
-      local[2] += f[i][d] * f[i][d];
+      sum[0] += f[i][d] * v[i][d];
+      sum[1] += v[i][d] * v[i][d];
+      sum[2] += f[i][d] * f[i][d];
     }
   }
-  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
-  const PlantCell::FireControl::Mix mix = fire->step(global[0], global[1], global[2]);
+  MPI_Allreduce(MPI_IN_PLACE, sums.data(), 3 * nparts, MPI_DOUBLE, MPI_SUM, world);
+  mixes.resize(nparts);
+  for (int k = 0; k < nparts; k++)
+    mixes[k] = sums[3 * k + 1] > 0.0 ? fires[k].step(sums[3 * k], sums[3 * k + 1], sums[3 * k + 2])
+                                     : PlantCell::FireControl::Mix{1.0, 0.0, false};
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    const PlantCell::FireControl::Mix &mix = mixes[part(i)];
     for (int d = 0; d < 3; d++) v[i][d] = mix.v_scale * v[i][d] + mix.f_scale * f[i][d];
   }
 }
@@ -279,18 +320,23 @@ void FixPlantCellIntegrate::steer()
 void FixPlantCellIntegrate::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const PlantCell::FireControl::State s = fire->state();
-  const double buf[3] = {s.alpha, (double) s.n_downhill, (double) s.stops};
-  const int size = sizeof(buf);
+  std::vector<double> buf{(double) fires.size()};
+  for (const PlantCell::FireControl &control : fires) {
+    const PlantCell::FireControl::State s = control.state();
+    buf.insert(buf.end(), {s.alpha, (double) s.n_downhill, (double) s.stops});
+  }
+  const int size = (int) (buf.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(buf, sizeof(double), 3, fp);
+  fwrite(buf.data(), sizeof(double), buf.size(), fp);
 }
 
 void FixPlantCellIntegrate::restart(char *raw)
 {
   if (!fire) return;    // the restarted run relaxes otherwise
   const double *buf = reinterpret_cast<const double *>(raw);
-  fire->restore({buf[0], (long long) buf[1], (long long) buf[2]});
+  fires.assign((size_t) buf[0], *fire);
+  for (size_t k = 0; k < fires.size(); k++)
+    fires[k].restore({buf[1 + 3 * k], (long long) buf[2 + 3 * k], (long long) buf[3 + 3 * k]});
 }
 
 /* ---------------------------------------------------------------------- */

@@ -22,13 +22,11 @@ FixStyle(plantcell/integrate,FixPlantCellIntegrate);
 
 #include <vector>
 
-namespace PlantCell {
-class FireControl;
-}
+#include "plantcell_relax.h"
 
 namespace LAMMPS_NS {
 
-class FixPlantCellIntegrate : public Fix, public PlantCell::InertiaModel {
+class FixPlantCellIntegrate : public Fix, public PlantCell::IntegratorModel {
  public:
   FixPlantCellIntegrate(class LAMMPS *, int, char **);
   ~FixPlantCellIntegrate() override;
@@ -42,6 +40,7 @@ class FixPlantCellIntegrate : public Fix, public PlantCell::InertiaModel {
   double memory_usage() override;
   void write_restart(FILE *) override;
   double inertia_factor(int type) const override;
+  bool relaxes() const override { return fire != nullptr; }
   void restart(char *) override;
 
   void grow_arrays(int) override;
@@ -61,7 +60,12 @@ class FixPlantCellIntegrate : public Fix, public PlantCell::InertiaModel {
   double *drho_start;    // drho(t) of the step (predictor)
   double *rate;          // drho/dt over the drift, local + ghost atoms
   int nmax_rate;
-  PlantCell::FireControl *fire;    // relax fire, else null
+  PlantCell::FireControl *fire;    // relax fire: the settings of every part's control, else null
+  enum Parts { PARTS_ALL, PARTS_ROLE, PARTS_CELL } fire_parts;
+  std::vector<PlantCell::FireControl> fires;    // one per part (steer())
+  std::vector<double> sums;                     // per part: F.v, |v|^2, |F|^2
+  std::vector<PlantCell::FireControl::Mix> mixes;
+  std::vector<int> wall_type;    // per type: 1 for the wall role
   void steer();
   double wall_inertia;            // inertia over mass of the wall types
   std::vector<double> inertia;    // per type (1..ntypes), from the fluid model's roles at init

@@ -30,11 +30,11 @@ FluidModel *find_fluid_model(LAMMPS *lmp)
   return dynamic_cast<FluidModel *>(lmp->force->pair_match("plantcell/sph", 1));
 }
 
-InertiaModel *find_inertia_model(LAMMPS *lmp)
+IntegratorModel *find_integrator_model(LAMMPS *lmp)
 {
   Modify *modify = lmp->modify;
   for (int i = 0; i < modify->nfix; i++)
-    if (auto model = dynamic_cast<InertiaModel *>(modify->fix[i])) return model;
+    if (auto model = dynamic_cast<IntegratorModel *>(modify->fix[i])) return model;
   return nullptr;
 }
 

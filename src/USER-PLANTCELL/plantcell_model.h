@@ -153,19 +153,22 @@ class CellMetrics {
   virtual const RingTopology &rings() = 0;
 };
 
-// fix plantcell/integrate ... wall_inertia F: the inertia of an atom type relative to its mass
-// (heavier walls for quasi-static relaxation: statics unchanged, the wall springs' stable time
-// step lifted); the stable-time-step estimates use the inertial mass
-class InertiaModel {
+// fix plantcell/integrate: what the other styles need to know of the time integration. The
+// inertia of an atom type relative to its mass (... wall_inertia F: heavier walls for
+// quasi-static relaxation, statics unchanged, the wall springs' stable time step lifted; the
+// stable-time-step estimates use the inertial mass), and whether the motion is relaxed towards
+// equilibrium (relax fire)
+class IntegratorModel {
  protected:
-  ~InertiaModel() = default;    // not deleted through the interface
+  ~IntegratorModel() = default;    // not deleted through the interface
 
  public:
   virtual double inertia_factor(int type) const = 0;
+  virtual bool relaxes() const = 0;
 };
 
-// the integrator's inertia model; nullptr if there is none (inertia = mass)
-InertiaModel *find_inertia_model(LAMMPS_NS::LAMMPS *lmp);
+// the integrator model of the run; nullptr if there is none (inertia = mass, no relaxation)
+IntegratorModel *find_integrator_model(LAMMPS_NS::LAMMPS *lmp);
 
 // the fluid model of the run: pair_style plantcell/sph itself or its (single) sub-style of pair
 // hybrid; nullptr if there is none

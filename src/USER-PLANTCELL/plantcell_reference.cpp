@@ -108,7 +108,7 @@ double PlantCell::inertial_mass(LAMMPS *lmp, int i)
 {
   Atom *atom = lmp->atom;
   const double mass = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-  const InertiaModel *inertia = find_inertia_model(lmp);
+  const IntegratorModel *inertia = find_integrator_model(lmp);
   return inertia ? mass * inertia->inertia_factor(atom->type[i]) : mass;
 }
 

@@ -85,7 +85,7 @@ std::vector<AtomRecord> fetch_atoms(LAMMPS_NS::LAMMPS *lmp,
                                     const std::string &style);
 
 // inertial mass of local atom i: its mass (per-atom rmass if the atom style has it, else
-// per-type mass) times the integrator's inertia factor of its type (InertiaModel); what the
+// per-type mass) times the integrator's inertia factor of its type (IntegratorModel); what the
 // stable time steps of springs depend on
 double inertial_mass(LAMMPS_NS::LAMMPS *lmp, int i);
 

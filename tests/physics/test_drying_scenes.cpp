@@ -88,13 +88,15 @@ TEST_F(DryingScenes, UnitCellDriesWithFixedNeighborhoods)
   expect_sound_stage(0.49, 0.1);
 }
 
-// the turgid stage of the unit cell (its full 16 us): the wall particles' own (continuity)
-// density settles above the fluid's next to them (wall 584 against fluid 171 kPa gauge), so with
-// wall_pressure own the wall carries 5.3 % more than P r T; mirrored, it carries the turgor
+// the turgid stage of the unit cell (relaxed to equilibrium by FIRE): the wall particles' own
+// (continuity) density settles above the fluid's next to them, so with wall_pressure own the wall
+// carries more than P r T; mirrored, it carries the turgor
 TEST_F(DryingScenes, UnitCellWallCarriesTheTurgorWithTheMirroredWallPressure)
 {
   command(example("unitcell", "schedule 1.0"));    // mirror: the pair style's default
-  EXPECT_NEAR(row(1, TURGOR), 187.0, 2.0);    // kPa, the example's calibrated turgid state
+  // kPa: the converged turgid state (184.8 at force_tol 3e-3, 184.6 at 1e-3; the built-in
+  // 200.4 kPa was set for the earlier, capped viscous relaxation, which stopped at 187)
+  EXPECT_NEAR(row(1, TURGOR), 184.7, 1.0);
   EXPECT_LT(std::fabs(row(1, CONSIST)), 0.01);    // 0.21 % measured
   lmp.reset(make_lammps(MPI_COMM_WORLD));
   command(example("unitcell", "schedule 1.0",
@@ -102,15 +104,17 @@ TEST_F(DryingScenes, UnitCellWallCarriesTheTurgorWithTheMirroredWallPressure)
   EXPECT_GT(row(1, CONSIST), 0.03);    // 5.2 % measured (at 195 kPa)
 }
 
-// the turgid stage of the seven cells (16 us): the neighbors' adhesion pulls on each wall, so
-// the wall carries more than P r T (consistency +2.4 %), by the neighbor load (+2.1 %, the
-// adhesion's virial about the cell's centroid over its perimeter); without adhesion both vanish
+// the turgid stage of the seven cells, relaxed to equilibrium: the wall balance of a cell in a
+// cluster is consistency = neighbor load (the adhesion's virial about the cell's centroid over
+// its perimeter), and at the equilibrium of a free cluster the adhesion carries almost no load
+// (+0.02 % measured; the capped viscous stage of 16 us, still contracting, showed +2.1 %);
+// without adhesion the load is exactly 0
 TEST_F(DryingScenes, SevenCellsWallBalanceIncludesTheNeighborLoad)
 {
   command(example("sevencell", "schedule 1.0"));
-  EXPECT_GT(row(1, NEIGHBOR_LOAD), 0.01);
-  EXPECT_GT(row(1, CONSIST), 0.01);
-  EXPECT_LT(std::fabs(row(1, CONSIST) - row(1, NEIGHBOR_LOAD)), 0.005);    // 0.3 % measured
+  EXPECT_EQ(row(1, CONVERGED), 1.0);
+  EXPECT_LT(std::fabs(row(1, NEIGHBOR_LOAD)), 0.005);
+  EXPECT_LT(std::fabs(row(1, CONSIST) - row(1, NEIGHBOR_LOAD)), 0.005);    // 0.24 % measured
   lmp.reset(make_lammps(MPI_COMM_WORLD));
   // the adhesion law off (D = 0)
   command(example("sevencell", "schedule 1.0",

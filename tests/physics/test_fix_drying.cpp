@@ -274,7 +274,7 @@ TEST_F(FixDrying, BadInput)
   EXPECT_THAT(error_of(fix("cell cell contraction 1.5")), HasSubstr("wall contraction 1.5"));
   EXPECT_THAT(error_of(fix("cell cell stiffening -1")), HasSubstr("wall stiffening -1 must be >= 0"));
   EXPECT_THAT(error_of(fix("cell cell every 0")), HasSubstr("every 0 must be > 0"));
-  EXPECT_THAT(error_of(fix("cell cell ke_tol 2")), HasSubstr("ke_tol 2 must be in (0, 1)"));
+  EXPECT_THAT(error_of(fix("cell cell ke_tol 2")), HasSubstr("ke_tol 2 must be in (0, 1] (1: no kinetic-energy test)"));
   EXPECT_THAT(error_of(fix("cell cell every 100 ramp 10 max_steps 1000")),
               HasSubstr("max_steps 1000 leaves no relaxation after the ramp of 10 increments"));
   // the kernel and the ambient pressure belong to pair_style plantcell/sph

@@ -119,7 +119,7 @@ TEST_F(Integrate, BadInput)
               ::testing::HasSubstr("keyword relax needs a value"));
   EXPECT_THAT(error_of("fix i all plantcell/integrate density midpoint"),
               ::testing::HasSubstr("unknown keyword 'density' (scheme, relax, alpha, delay, "
-                                   "wall_inertia)"));
+                                   "parts, wall_inertia)"));
   EXPECT_THAT(error_of("fix i all plantcell/integrate relax quench"),
               ::testing::HasSubstr("relax 'quench' must be none or fire"));
   EXPECT_THAT(error_of("fix i all plantcell/integrate relax fire alpha 1.5"),
@@ -127,7 +127,11 @@ TEST_F(Integrate, BadInput)
   EXPECT_THAT(error_of("fix i all plantcell/integrate relax fire delay -1"),
               ::testing::HasSubstr("delay -1 must be >= 0"));
   EXPECT_THAT(error_of("fix i all plantcell/integrate alpha 0.2"),
-              ::testing::HasSubstr("alpha and delay are options of relax fire"));
+              ::testing::HasSubstr("alpha, delay and parts are options of relax fire"));
+  EXPECT_THAT(error_of("fix i all plantcell/integrate relax fire parts molecule"),
+              ::testing::HasSubstr("parts 'molecule' must be all, role or cell"));
+  EXPECT_THAT(error_of("fix i all plantcell/integrate relax fire parts cell"),
+              ::testing::HasSubstr("parts cell needs molecule IDs (the cells)"));
   EXPECT_THAT(error_of("fix i all plantcell/integrate wall_inertia 0.5"),
               ::testing::HasSubstr("wall_inertia 0.5 must be in [1, 1e4]"));
   EXPECT_THAT(error_of("fix i all plantcell/integrate wall_inertia 1e300"),
@@ -141,4 +145,7 @@ TEST_F(Integrate, BadInput)
   command("unfix i\nfix i all plantcell/integrate scheme predictor wall_inertia 4");
   EXPECT_THAT(error_of("run 0 post no"),
               ::testing::HasSubstr("wall_inertia needs pair_style plantcell/sph"));
+  command("unfix i\nfix i all plantcell/integrate scheme predictor relax fire parts role");
+  EXPECT_THAT(error_of("run 0 post no"),
+              ::testing::HasSubstr("parts role and cell need pair_style plantcell/sph"));
 }
