@@ -211,8 +211,8 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
                "Fix plantcell/drying: max_steps {} leaves no relaxation after the ramp of "
                "{} increments every {} steps",
                set.max_steps, set.ramp, nevery);
-  control = StageControl(set.schedule, set.ramp, set.max_steps, set.ke_tol, set.area_tol,
-                         set.force_tol);
+  control =
+      StageControl(set.schedule, set.ramp, set.max_steps, set.ke_tol, set.area_tol, set.force_tol);
 
   vector_flag = 1;
   size_vector = StageCol::COUNT;
@@ -870,8 +870,7 @@ double FixPlantCellDrying::force_residual(const double *m)
 {
   double local = 0.0, largest;
   const double *const *f = atom->f;
-  for (int i = 0; i < atom->nlocal; i++)
-    local = MAX(local, f[i][0] * f[i][0] + f[i][1] * f[i][1]);
+  for (int i = 0; i < atom->nlocal; i++) local = MAX(local, f[i][0] * f[i][0] + f[i][1] * f[i][1]);
   MPI_Allreduce(&local, &largest, 1, MPI_DOUBLE, MPI_MAX, world);
   const double ngroup = (double) group->count(igroup);
   const double spacing =

@@ -98,7 +98,8 @@ class StageConvergence {
  public:
   StageConvergence(double ke_tolerance, double metric_tolerance,
                    double force_tolerance = HUGE_VAL) :
-      ke_tol(ke_tolerance), metric_tol(metric_tolerance), force_tol(force_tolerance)
+      ke_tol(ke_tolerance),
+      metric_tol(metric_tolerance), force_tol(force_tolerance)
   {
   }
   void start()
@@ -150,8 +151,8 @@ class StageControl {
 
   StageControl(const std::vector<double> &schedule, int ramp, long long max_steps,
                double ke_tolerance, double metric_tolerance, double force_tolerance = HUGE_VAL) :
-      x(schedule), increments(ramp), cap(max_steps),
-      convergence(ke_tolerance, metric_tolerance, force_tolerance)
+      x(schedule),
+      increments(ramp), cap(max_steps), convergence(ke_tolerance, metric_tolerance, force_tolerance)
   {
   }
   const std::vector<double> &schedule() const { return x; }

@@ -10,9 +10,9 @@
 #include "plantcell_model.h"
 
 #include "error.h"
+#include "fix.h"
 #include "force.h"
 #include "lammps.h"
-#include "fix.h"
 #include "modify.h"
 #include "pair.h"
 
