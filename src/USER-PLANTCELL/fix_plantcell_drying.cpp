@@ -163,7 +163,9 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "ke_tol") {
       set.ke_tol = utils::numeric(FLERR, value("ke_tol"), false, lmp);
       if (!(set.ke_tol > 0.0 && set.ke_tol <= 1.0))
-        error->all(FLERR, "Fix plantcell/drying: ke_tol {} must be in (0, 1] (1: no kinetic-energy test)", set.ke_tol);
+        error->all(FLERR,
+                   "Fix plantcell/drying: ke_tol {} must be in (0, 1] (1: no kinetic-energy test)",
+                   set.ke_tol);
     } else if (key == "area_tol") {
       set.area_tol = utils::numeric(FLERR, value("area_tol"), false, lmp);
       if (set.area_tol <= 0.0)
@@ -342,7 +344,8 @@ void FixPlantCellDrying::init()
   if (integrator && integrator->relaxes()) damped = true;
   if (!damped && comm->me == 0)
     error->warning(FLERR,
-                   "Fix plantcell/drying: no fix viscous and no fix plantcell/integrate relax fire: the stages relax by the fluid "
+                   "Fix plantcell/drying: no fix viscous and no fix plantcell/integrate relax "
+                   "fire: the stages relax by the fluid "
                    "viscosity alone and may end at the step cap");
 
   const double h = fluid->smoothing_length();

@@ -47,8 +47,8 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixPlantCellIntegrate::FixPlantCellIntegrate(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), scheme(MIDPOINT), fluid(nullptr), half_kick(nullptr),
-    drho_start(nullptr), rate(nullptr), nmax_rate(0), fire(nullptr), fire_parts(PARTS_ALL), wall_inertia(1.0)
+    Fix(lmp, narg, arg), scheme(MIDPOINT), fluid(nullptr), half_kick(nullptr), drho_start(nullptr),
+    rate(nullptr), nmax_rate(0), fire(nullptr), fire_parts(PARTS_ALL), wall_inertia(1.0)
 {
   // fix ID group plantcell/integrate [scheme midpoint|predictor] [relax none|fire]
   //     [alpha A] [delay N] [parts all|role|cell] [wall_inertia F]
