@@ -23,3 +23,6 @@ awk -F, '/^#/ { next } n++ == 0 { for (i = 1; i <= NF; i++) col[$i] = i
   drying_unitcell.csv
 echo "setup: Ovito files $(pwd)/drying_unitcell.data (walls as bonds) + drying_unitcell.lammpstrj;" \
   "log $(pwd)/log.lammps"
+# Figure 5 of the unit-cell paper with these rows (Debian's python3 has matplotlib: install-deps)
+/usr/bin/python3 "$repo/tools/plot_stages.py" drying_unitcell.csv --out "$(pwd)/drying_unitcell.png" \
+  | sed 's|^|setup: plot |'
