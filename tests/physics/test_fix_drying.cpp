@@ -24,22 +24,34 @@ class FixDrying : public DryingTest {
  protected:
   // the stage rows of a schedule interrupted in stage 3 (after 1000 steps) and continued from a
   // restart file equal those of the uninterrupted run to 1e-6 (pair_extra: pair_style settings)
-  void expect_restart_continues(const std::string &extra, const std::string &pair_extra = "")
+  void expect_restart_continues(const std::string &extra, const std::string &pair_extra = "",
+                                 bool fire = false)
   {
+    // relax fire: FIRE instead of the deck's viscous damping (its state is in the restart file)
+    auto relax = [fire](std::string input) {
+      if (!fire) return input;
+      const std::string integrate = "fix integrate all plantcell/integrate\n",
+                        damp = "fix damp all viscous 30000.0\n";
+      for (size_t at; (at = input.find(integrate)) != std::string::npos;)
+        input.replace(at, integrate.size(), "fix integrate all plantcell/integrate relax fire parts cell\n");
+      for (size_t at; (at = input.find(damp)) != std::string::npos;) input.erase(at, damp.size());
+      return input;
+    };
     // the reference run also breaks at step 1000 (a setup re-builds the neighbor lists and
     // re-sorts the atoms, as read_restart does): the clumping fluid of the later stages amplifies
     // the round-off of another summation order beyond 1e-6
-    command(drying_deck(capped_fix(extra), pair_extra));
+    command(relax(drying_deck(capped_fix(extra), pair_extra)));
     command("run 1000\nrun 100000");
     const auto straight = rows(4);
 
     const std::string file = "fix_drying_test.restart";
     auto first = std::unique_ptr<LAMMPS_NS::LAMMPS>(make_lammps(MPI_COMM_WORLD));
-    run_commands(first.get(), drying_deck(capped_fix(extra), pair_extra) + "run 1000\nwrite_restart " + file);
+    run_commands(first.get(),
+                 relax(drying_deck(capped_fix(extra), pair_extra)) + "run 1000\nwrite_restart " + file);
     first.reset();
     lmp.reset(make_lammps(MPI_COMM_WORLD));
-    command("read_restart " + file + "\nfix integrate all plantcell/integrate\nfix plane all enforce2d\n" +
-            drying_setup() + "group fluid type 1\n" + capped_fix(extra) + "\nrun 100000");
+    command(relax("read_restart " + file + "\nfix integrate all plantcell/integrate\nfix plane all enforce2d\n" +
+                  drying_setup() + "group fluid type 1\n" + capped_fix(extra) + "\nrun 100000"));
     const auto resumed = rows(4);
     for (int s = 0; s < 4; s++)
       for (int c = 0; c < NCOL; c++)
@@ -241,6 +253,12 @@ TEST_F(FixDrying, RestartContinuesTheScheduleIdentically)
 TEST_F(FixDrying, RestartWithTheVirialCorrectionContinuesIdentically)
 {
   expect_restart_continues("virial_correction yes solids 0.9 contraction 0.02", "background 200");
+}
+
+// relax fire parts cell: every part's FIRE state (alpha, downhill count) is in the restart file
+TEST_F(FixDrying, RestartWithFireContinuesIdentically)
+{
+  expect_restart_continues("", "", true);
 }
 
 TEST_F(FixDrying, RestartRefusesAnotherSchedule)
