@@ -3,7 +3,7 @@
 
     tools/bench_neighbor.py [--steps N] [--np P] [--lmp PATH] [--scenes sevencell unitcell]
 
-Runs examples/<scene>/in.<scene> with -var neighbor_mode MODE -var nsteps N and reads LAMMPS's
+Runs examples/<scene>/in.<scene> (unitcell: in.unitcell_turgid) with -var neighbor_mode MODE -var nsteps N and reads LAMMPS's
 timing breakdown (Loop time, Pair, Neigh, Comm, Modify). Prints a markdown table with the time per
 step, the Neigh share and the ratios against APS and against the binned Verlet list, and checks
 that every mode ends with the same cell metrics (the modes must agree, not only run).
@@ -16,11 +16,13 @@ import sys
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MODES = ["aps", "cll", "verlet", "fn"]
+# the turgid input of a scene whose in.<scene> is not turgid (examples/unitcell/in.unitcell dries)
+TURGID_INPUT = {"unitcell": "in.unitcell_turgid"}
 
 
 def run(lmp, scene, mode, steps, nprocs):
     folder = os.path.join(REPO, "examples", scene)
-    cmd = [lmp, "-in", "in." + scene, "-var", "neighbor_mode", mode, "-var", "nsteps", str(steps),
+    cmd = [lmp, "-in", TURGID_INPUT.get(scene, "in." + scene), "-var", "neighbor_mode", mode, "-var", "nsteps", str(steps),
            "-log", "none", "-echo", "none"]
     if nprocs > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs)] + cmd
