@@ -30,6 +30,7 @@ struct Case {
   double fraction = 0.95;
   // the package's integrator (density predicted to the full step), or LAMMPS's fix sph
   const char *integrator = "plantcell/integrate";
+  bool damped = true;    // fix viscous (the example's light damping); false: relax fire alone
 };
 
 // the single cell of examples/singlecell with factors on its parameters; fluid spacing, h and the
@@ -61,9 +62,10 @@ std::string deck(const Case &c)
   if (c.perturb > 0.0)
     d += "displace_atoms fluid random " + f(c.perturb) + " " + f(c.perturb) + " 0 2026 units box\n";
   // the damping of the example: m/gamma = 0.1 us
-  d += "variable gamma equal mass[" + std::to_string(c.nwall + 1) + "]/0.1\n"
-       "fix damp all viscous ${gamma}\n"
-       "compute cell all plantcell/cell fluid_type 1 wall_type 2\n"
+  if (c.damped)
+    d += "variable gamma equal mass[" + std::to_string(c.nwall + 1) + "]/0.1\n"
+         "fix damp all viscous ${gamma}\n";
+  d += "compute cell all plantcell/cell fluid_type 1 wall_type 2\n"
        "compute rho fluid property/atom rho\ncompute rhomax fluid reduce max c_rho\n"
        "compute rhomin fluid reduce min c_rho\nthermo_style custom step c_rhomin c_rhomax "
        "c_cell[21]\nthermo 1000\n";
@@ -135,6 +137,38 @@ namespace {
 Case make(const char *name) { Case c; c.name = name; return c; }
 Case with(Case c, double Case::*field, double v) { c.*field = v; return c; }
 }    // namespace
+
+// the same cases relaxed as the drying examples relax (FIRE per cell's fluid and wall, walls with
+// 4x inertia, no viscous damping), each at 0.95 x its printed limit (which uses the inertial mass)
+namespace {
+Case fire(Case c)
+{
+  c.integrator = "plantcell/integrate relax fire parts cell wall_inertia 4";
+  c.damped = false;
+  return c;
+}
+}    // namespace
+
+INSTANTIATE_TEST_SUITE_P(
+    MatrixFire, Stability,
+    ::testing::Values(fire(make("base")), fire(with(make("wall_x10"), &Case::wall, 10.0)),
+                      fire(with(make("wall_x100"), &Case::wall, 100.0)),
+                      fire(with(make("bend_x100"), &Case::bend, 100.0)),
+                      fire(with(make("bulk_x100"), &Case::bulk, 100.0)),
+                      fire(with(make("turgor_x5"), &Case::turgor, 5.0)),
+                      fire(with(make("visc_x100"), &Case::viscosity, 100.0)),
+                      fire(with(make("visc_x0.01"), &Case::viscosity, 0.01)),
+                      [] { Case c = make("coarse_24"); c.nwall = 24; return fire(c); }(),
+                      [] { Case c = make("fine_400"); c.nwall = 400; return fire(c); }(),
+                      fire(with(make("cell_20um"), &Case::diameter, 20.0)),
+                      fire(with(make("cell_1mm"), &Case::diameter, 1000.0)),
+                      fire(with(make("perturbed"), &Case::perturb, 0.5))),
+    [](const ::testing::TestParamInfo<Case> &info) {
+      std::string n = info.param.name;
+      for (char &ch : n)
+        if (ch == '.') ch = 'p';
+      return n;
+    });
 
 INSTANTIATE_TEST_SUITE_P(
     Matrix, Stability,
