@@ -448,11 +448,12 @@ double BondPlantCellWall::timestep_limit()
       types.push_back(type);
     }
   const auto found = fetch_atoms(lmp, partners, "Bond plantcell/wall");
+  const InertialMass inertial_mass(lmp);
   double dt = std::numeric_limits<double>::infinity();
   for (size_t n = 0; n < owners.size(); n++) {
     double l_ref, k_ref;
     reference(types[n], owners[n], partners[n], l_ref, k_ref);
-    const double mi = inertial_mass(lmp, owners[n]);
+    const double mi = inertial_mass(owners[n]);
     const double mj = found[n].mass;
     const tagint cell = atom->molecule_flag ? atom->molecule[owners[n]] : 0;
     dt = MIN(dt, spring_timestep(stiffness_factor(cell) * k_ref, mi, mj));

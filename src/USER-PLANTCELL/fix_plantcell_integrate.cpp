@@ -38,6 +38,7 @@
 #include "plantcell_relax.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -188,6 +189,27 @@ void FixPlantCellIntegrate::setup_pre_force(int)
   for (int i = 0; i < atom->nlocal; i++)
     if (mask[i] & groupbit)
       for (int d = 0; d < 3; d++) vest[i][d] = v[i][d];
+  if (fire) count_fire_parts();
+}
+
+/* ----------------------------------------------------------------------
+   relax fire: one FIRE control per part (all atoms, per role, or per cell and role), counted
+   at every setup (the cells do not change within a run); restored controls are kept
+------------------------------------------------------------------------- */
+
+void FixPlantCellIntegrate::count_fire_parts()
+{
+  int nparts = 1;
+  if (fire_parts == PARTS_ROLE) nparts = 2;
+  if (fire_parts == PARTS_CELL) {
+    tagint local_max = 0, cells;
+    for (int i = 0; i < atom->nlocal; i++) local_max = MAX(local_max, atom->molecule[i]);
+    MPI_Allreduce(&local_max, &cells, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+    nparts = 2 * (int) (cells + 1);    // molecule 0: atoms outside a cell
+  }
+  if ((int) fires.size() != nparts) fires.assign(nparts, *fire);
+  sums.assign(3 * nparts, 0.0);
+  mixes.resize(nparts);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -276,22 +298,14 @@ void FixPlantCellIntegrate::steer()
   const double *const *f = atom->f;
   const int *mask = atom->mask, *type = atom->type;
   const tagint *molecule = atom->molecule;
+  const int nparts = (int) fires.size();    // count_fire_parts() at setup
   // the part of an atom: one for all, or its role (fluid 0, wall 1), or its cell's and role's
-  int nparts = 1;
-  if (fire_parts == PARTS_ROLE) nparts = 2;
-  if (fire_parts == PARTS_CELL) {
-    tagint local_max = 0, cells;
-    for (int i = 0; i < atom->nlocal; i++) local_max = MAX(local_max, molecule[i]);
-    MPI_Allreduce(&local_max, &cells, 1, MPI_LMP_TAGINT, MPI_MAX, world);
-    nparts = 2 * (int) (cells + 1);    // molecule 0: atoms outside a cell
-  }
-  if ((int) fires.size() != nparts) fires.assign(nparts, *fire);
   auto part = [&](int i) {
     if (fire_parts == PARTS_ALL) return 0;
     const int role = wall_type[type[i]];
     return fire_parts == PARTS_ROLE ? role : 2 * (int) molecule[i] + role;
   };
-  sums.assign(3 * nparts, 0.0);
+  std::fill(sums.begin(), sums.end(), 0.0);
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     double *sum = &sums[3 * part(i)];
@@ -302,7 +316,6 @@ void FixPlantCellIntegrate::steer()
     }
   }
   MPI_Allreduce(MPI_IN_PLACE, sums.data(), 3 * nparts, MPI_DOUBLE, MPI_SUM, world);
-  mixes.resize(nparts);
   for (int k = 0; k < nparts; k++)
     mixes[k] = sums[3 * k + 1] > 0.0 ? fires[k].step(sums[3 * k], sums[3 * k + 1], sums[3 * k + 2])
                                      : PlantCell::FireControl::Mix{1.0, 0.0, false};

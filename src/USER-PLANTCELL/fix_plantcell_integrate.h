@@ -62,11 +62,12 @@ class FixPlantCellIntegrate : public Fix, public PlantCell::IntegratorModel {
   int nmax_rate;
   PlantCell::FireControl *fire;    // relax fire: the settings of every part's control, else null
   enum Parts { PARTS_ALL, PARTS_ROLE, PARTS_CELL } fire_parts;
-  std::vector<PlantCell::FireControl> fires;    // one per part (steer())
+  std::vector<PlantCell::FireControl> fires;    // one per part (count_fire_parts(), steer())
   std::vector<double> sums;                     // per part: F.v, |v|^2, |F|^2
   std::vector<PlantCell::FireControl::Mix> mixes;
   std::vector<int> wall_type;    // per type: 1 for the wall role
   void steer();
+  void count_fire_parts();
   double wall_inertia;            // inertia over mass of the wall types
   std::vector<double> inertia;    // per type (1..ntypes), from the fluid model's roles at init
 };

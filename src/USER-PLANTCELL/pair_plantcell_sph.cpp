@@ -991,15 +991,16 @@ void PairPlantCellSPH::check_timestep()
 {
   const int nlocal = atom->nlocal;
   const int *type = atom->type;
-  double local[3] = {0.0, 0.0, 0.0};    // max c^2, max v^2, -min mass
+  double local[3] = {0.0, 0.0, 0.0};    // max c^2, max v^2, -min inertial mass
   local[2] = -1e300;
+  const InertialMass inertial_mass(lmp);
   for (int i = 0; i < nlocal; i++) {
     const int t = type[i];
     if (types[t].role == NO_ROLE) continue;
     local[0] = MAX(local[0], eos[t].sound_speed_sq(atom->rho[i]));
     const double *vi = atom->v[i];
     local[1] = MAX(local[1], vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]);
-    local[2] = MAX(local[2], -inertial_mass(lmp, i));
+    local[2] = MAX(local[2], -inertial_mass(i));
   }
   double global[3];
   MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MAX, world);

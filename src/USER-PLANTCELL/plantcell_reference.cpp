@@ -104,12 +104,17 @@ double *ReferenceStore::insert(int i, const tagint *keys)
 
 /* ---------------------------------------------------------------------- */
 
-double PlantCell::inertial_mass(LAMMPS *lmp, int i)
+PlantCell::InertialMass::InertialMass(LAMMPS *lmp) : lmp(lmp), factor(lmp->atom->ntypes + 1, 1.0)
 {
-  Atom *atom = lmp->atom;
-  const double mass = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-  const IntegratorModel *inertia = find_integrator_model(lmp);
-  return inertia ? mass * inertia->inertia_factor(atom->type[i]) : mass;
+  if (const IntegratorModel *inertia = find_integrator_model(lmp))
+    for (int t = 1; t <= lmp->atom->ntypes; t++) factor[t] = inertia->inertia_factor(t);
+}
+
+double PlantCell::InertialMass::operator()(int i) const
+{
+  const Atom *atom = lmp->atom;
+  const int t = atom->type[i];
+  return (atom->rmass ? atom->rmass[i] : atom->mass[t]) * factor[t];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -123,12 +128,13 @@ struct RingRecord {
 
 struct RingContext {
   LAMMPS *lmp;
+  const InertialMass &inertial_mass;
 };
 
 void fill_owned(int n, char *buf, void *ptr)
 {
-  LAMMPS *lmp = static_cast<RingContext *>(ptr)->lmp;
-  Atom *atom = lmp->atom;
+  const RingContext &context = *static_cast<RingContext *>(ptr);
+  Atom *atom = context.lmp->atom;
   auto *rec = reinterpret_cast<RingRecord *>(buf);
   for (int r = 0; r < n; r++) {
     if (rec[r].found != 0.0) continue;
@@ -136,7 +142,7 @@ void fill_owned(int n, char *buf, void *ptr)
     if (j < 0 || j >= atom->nlocal) continue;
     rec[r].found = 1.0;
     for (int d = 0; d < 3; d++) rec[r].x[d] = atom->x[j][d];
-    rec[r].mass = inertial_mass(lmp, j);
+    rec[r].mass = context.inertial_mass(j);
   }
 }
 
@@ -149,11 +155,12 @@ std::vector<AtomRecord> PlantCell::fetch_atoms(LAMMPS *lmp, const std::vector<ta
   std::vector<AtomRecord> out(tags.size());
   std::vector<RingRecord> missing;
   std::vector<size_t> where;
+  const InertialMass inertial_mass(lmp);
   for (size_t n = 0; n < tags.size(); n++) {
     const int j = atom->map(tags[n]);
     if (j >= 0 && j < atom->nlocal) {
       for (int d = 0; d < 3; d++) out[n].x[d] = atom->x[j][d];
-      out[n].mass = inertial_mass(lmp, j);
+      out[n].mass = inertial_mass(j);
     } else {
       missing.push_back({(double) tags[n], 0.0, {0.0, 0.0, 0.0}, 0.0});
       where.push_back(n);
@@ -161,7 +168,7 @@ std::vector<AtomRecord> PlantCell::fetch_atoms(LAMMPS *lmp, const std::vector<ta
   }
   // collective: every rank takes part even with nothing missing (Comm::ring returns early
   // everywhere when no rank has data)
-  RingContext context{lmp};
+  RingContext context{lmp, inertial_mass};
   lmp->comm->ring((int) missing.size(), sizeof(RingRecord), missing.data(), 0, fill_owned,
                   missing.data(), &context, 0);
   for (size_t r = 0; r < missing.size(); r++) {

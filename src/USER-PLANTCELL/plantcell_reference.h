@@ -78,16 +78,25 @@ class ReferenceStore : protected LAMMPS_NS::Pointers {
 // ghosts. Positions are the owners' (wrapped) coordinates: use minimum-image displacements.
 struct AtomRecord {
   double x[3];
-  double mass;    // inertial mass (inertial_mass)
+  double mass;    // inertial mass (InertialMass)
 };
 std::vector<AtomRecord> fetch_atoms(LAMMPS_NS::LAMMPS *lmp,
                                     const std::vector<LAMMPS_NS::tagint> &tags,
                                     const std::string &style);
 
-// inertial mass of local atom i: its mass (per-atom rmass if the atom style has it, else
-// per-type mass) times the integrator's inertia factor of its type (IntegratorModel); what the
-// stable time steps of springs depend on
-double inertial_mass(LAMMPS_NS::LAMMPS *lmp, int i);
+// inertial masses of local atoms: the mass (per-atom rmass if the atom style has it, else
+// per-type mass) times the integrator's inertia factor of the type (IntegratorModel); what the
+// stable time steps of springs depend on. The integrator and its per-type factors are looked up
+// once, when the table is made
+class InertialMass {
+ public:
+  explicit InertialMass(LAMMPS_NS::LAMMPS *lmp);
+  double operator()(int i) const;
+
+ private:
+  LAMMPS_NS::LAMMPS *lmp;
+  std::vector<double> factor;    // per type (1..ntypes)
+};
 
 // The stiffness part of a wall style's coeff line, "<k_name> k" or "modulus E_w t T" at arg[1..]:
 // either k > 0 (modulus 0) or the modulus and wall thickness t, both > 0, and optionally the
