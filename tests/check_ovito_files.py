@@ -9,8 +9,9 @@ Per pair, asserted:
   - atoms: the data file's count = its header = the dump's count in every frame; the atom IDs of
     data and dump are the same set;
   - walls as bonds: every bond joins two wall atoms (the type of the bonded atoms, never a fluid
-    atom) of the same cell; every bonded atom has exactly two bonds, and the bonds form one closed
-    ring per cell; the angles: one per wall atom, each centred on an atom bonded to both ends;
+    atom); the bonds within a cell: every wall atom has exactly two, and they form one closed
+    ring per cell; the bonds between cells (middle-lamella links) join wall atoms of two
+    different rings; the angles: one per wall atom, each centred on an atom bonded to both ends in its ring;
   - cell IDs: the molecule ID of every atom in the data file (MDAnalysis resid) equals its `mol`
     column in every dump frame (the dump's columns are taken by name); every fluid atom's cell is
     one of the rings;
@@ -97,12 +98,14 @@ def check_pair(folder):
     check(u.trajectory.n_frames == len(frames) >= 2, f"{u.trajectory.n_frames} frames read by "
           f"MDAnalysis, {len(frames)} in the file (at least 2 expected)")
 
-    # walls as bonds: closed rings of wall atoms, one per cell
-    b = u.bonds.indices
-    bonded = np.unique(b)
-    wall_types = set(types[bonded])
+    # walls as bonds: closed rings of wall atoms, one per cell, and the lamella links between them
+    all_bonds = u.bonds.indices
+    wall_types = set(types[np.unique(all_bonds)])
     check(len(wall_types) == 1, f"bonded atoms have types {wall_types} (one wall type expected)")
-    check(np.all(cell[b[:, 0]] == cell[b[:, 1]]), "a bond joins two cells")
+    between = cell[all_bonds[:, 0]] != cell[all_bonds[:, 1]]
+    links, b = all_bonds[between], all_bonds[~between]
+    bonded = np.unique(b)
+    check(set(np.unique(links)) <= set(bonded), "a lamella link ends at an atom outside the rings")
     degree = np.bincount(b.ravel(), minlength=n)
     check(np.all(degree[bonded] == 2), f"wall atoms with other than 2 bonds: {np.sum(degree[bonded] != 2)}")
     neighbours = {i: [] for i in bonded}
@@ -148,7 +151,7 @@ def check_pair(folder):
     u.trajectory[-1]
     last = ring_areas(u, rings)
     check(all(l < f for f, l in zip(first, last)), "a ring does not shrink from the first to the last frame")
-    print(f"  {n} atoms, {len(b)} bonds, {len(a)} angles, {len(rings)} wall rings = cells {ring_cells}, "
+    print(f"  {n} atoms, {len(b)} ring bonds, {len(links)} lamella links, {len(a)} angles, {len(rings)} wall rings = cells {ring_cells}, "
           f"{len(frames)} frames (steps {frames[0][0]}-{frames[-1][0]}); first frame = data file "
           f"(spread {spread:.2g} um); ring area last/first {min(l / f for f, l in zip(first, last)):.4f}"
           f"-{max(l / f for f, l in zip(first, last)):.4f}")

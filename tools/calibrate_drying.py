@@ -85,7 +85,10 @@ NAMES = ("A/A0", "D/D0", "P/P0", "R/R0")
 # fix plantcell/drying keywords (one value each): passed as -var drying "keyword value ..."
 DRYING_KEYWORDS = {"solids", "contraction", "stiffening", "thickness", "ramp", "ke_tol",
                    "area_tol", "max_steps", "every", "virial_correction"}
-FITTED = {"singlecell": ("A/A0", "P/P0", "R/R0"), "sevencell": NAMES, "unitcell": NAMES}
+FITTED = {"singlecell": ("A/A0", "P/P0", "R/R0"), "sevencell": NAMES, "unitcell": ("A/A0", "P/P0", "R/R0")}
+# unitcell: the gauge turgor is in the objective too, as the absolute difference (kPa) over this
+# allowance, beside the relative errors over theirs (the targets: 2 % and 10 kPa at every stage)
+UNIT_RELATIVE, UNIT_TURGOR_KPA = 0.02, 10.0
 
 
 def read_rows(path):
@@ -95,10 +98,12 @@ def read_rows(path):
 
 
 def reference(scene, path):
+    """x -> the reference metrics (NAMES), and for the unit cell x -> the reference turgor"""
     if scene != "unitcell":
-        return SEED_SEVEN_CELLS
+        return SEED_SEVEN_CELLS, {}
     rows = read_rows(path)
-    return {x: tuple(float(rows[x][n]) for n in NAMES) for x in SEED_SEVEN_CELLS}
+    return ({x: tuple(float(rows[x][n]) for n in NAMES) for x in SEED_SEVEN_CELLS},
+            {x: float(rows[x]["turgor"]) for x in rows})
 
 
 def lammps_args(scene, variables, max_steps):
@@ -158,8 +163,12 @@ def errors(rows, ref):
             for n, t in zip(NAMES, target)}
 
 
-def objective(err, fitted):
+def objective(err, fitted, turgor_diff):
+    """(worst, rms): over the fitted relative errors; with turgor differences (unit cell) both
+    in units of their allowances (1 = on the target)"""
     e = [abs(v) for (x, n), v in err.items() if n in fitted]
+    if turgor_diff:
+        e = [v / UNIT_RELATIVE for v in e] + [abs(d) / UNIT_TURGOR_KPA for d in turgor_diff.values()]
     return max(e), math.sqrt(sum(v * v for v in e) / len(e))
 
 
@@ -176,7 +185,7 @@ def main():
     p.add_argument("--keep", default=None, metavar="DIR",
                    help="run in DIR and keep its outputs (log, CSV, dump; the last point's)")
     a = p.parse_args()
-    ref = reference(a.scene, a.reference)
+    ref, ref_turgor = reference(a.scene, a.reference)
     fitted = FITTED[a.scene]
     names = [v[0] for v in a.var]
     known = index_variables(a.scene) - {"drying"}
@@ -192,15 +201,21 @@ def main():
         variables = dict(zip(names, point))
         rows, seconds = run(a.lmp, a.scene, variables, a.max_steps, a.keep)
         err = errors(rows, ref)
-        worst, rms = objective(err, fitted)
+        turgor_diff = {x: float(rows[x]["turgor"]) - t for x, t in ref_turgor.items() if x in rows}
+        worst, rms = objective(err, fitted, turgor_diff)
         label = " ".join(f"{k} {v}" for k, v in variables.items()) or "defaults"
-        print(f"{label}: max |error| {100 * worst:.2f} %, rms {100 * rms:.2f} % ({seconds:.0f} s)  "
-              + " ".join(f"{n}@{x}:{100 * err[(x, n)]:+.1f}%" for x in ref for n in NAMES),
+        scale = "x allowance" if turgor_diff else "%"
+        factor = 1.0 if turgor_diff else 100.0
+        print(f"{label}: max {factor * worst:.2f} {scale}, rms {factor * rms:.2f} ({seconds:.0f} s)  "
+              + " ".join(f"{n}@{x}:{100 * err[(x, n)]:+.1f}%" for x in ref for n in NAMES)
+              + "".join(f" turgor@{x}:{d:+.1f}kPa" for x, d in turgor_diff.items()),
               flush=True)
         if best is None or (worst, rms) < best[0]:
             best = ((worst, rms), label, rows, err)
     (worst, rms), label, rows, err = best
-    print(f"\nbest: {label}, max |error| {100 * worst:.2f} %, rms {100 * rms:.2f} %")
+    unit = "x allowance (2 %, 10 kPa)" if ref_turgor else "%"
+    factor = 1.0 if ref_turgor else 100.0
+    print(f"\nbest: {label}, max {factor * worst:.2f} {unit}, rms {factor * rms:.2f}")
     print("x    " + "  ".join(f"{n:>7}     ref  err%" for n in NAMES)
           + "  turgor consist leaks dmin neigh steps conv")
     for x, target in ref.items():

@@ -16,6 +16,12 @@
    without per-cell factors runs the loop without the look-up).
    The initial length of every bond is stored per atom (PlantCell::ReferenceStore), taken once
    when the bond is first seen, and kept by restart and data files.
+   A type with `role lamella` is the middle lamella between cells (links that plantcell/create
+   makes between facing wall particles): the same spring, k = E_ml w T / l0 with w the width of
+   lamella a link stands for and l0 the created gap, untouched by the drying factors; with
+   `break` it fails for good at a strain (r - l0)/l0 above the given one, as bond_style quartic
+   does it: the bond type becomes 0 (the bond leaves the bond list, write_data and the bond count;
+   the pair exclusion of its atoms stays, as the special lists are not rebuilt).
 ------------------------------------------------------------------------- */
 
 #include "bond_plantcell_wall.h"
@@ -36,20 +42,22 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace PlantCell;
 
 static const char *const COEFF_SYNTAX =
     "'bond_coeff N k_s <k_s> | modulus <E_w> <t> [<T>] [rest <l0>|geometry] [prestretch <lambda>] "
-    "[damping <gamma>]'";
+    "[damping <gamma>] [role wall|lamella] [break <strain>]'";
 
 /* ---------------------------------------------------------------------- */
 
 BondPlantCellWall::BondPlantCellWall(LAMMPS *lmp) :
     Bond(lmp), k_direct(nullptr), modulus(nullptr), thickness(nullptr), depth(nullptr), fluid(nullptr), depth_used(0.0),
-    modulus_area(nullptr), rest(nullptr), prestretch(nullptr), gamma(nullptr), rest_factor(1.0),
-    stiff_factor(1.0), damped(false), reference_ready(false), max_length(nullptr)
+    modulus_area(nullptr), rest(nullptr), prestretch(nullptr), gamma(nullptr), lamella(nullptr), break_strain(nullptr), rest_factor(1.0),
+    stiff_factor(1.0), damped(false), any_lamella(false), breakable(false), broken_total(0), broken_step(0),
+    reference_ready(false), max_length(nullptr)
 {
   writedata = 1;
   reinitflag = 0;
@@ -71,6 +79,8 @@ BondPlantCellWall::~BondPlantCellWall()
     memory->destroy(rest);
     memory->destroy(prestretch);
     memory->destroy(gamma);
+    memory->destroy(lamella);
+    memory->destroy(break_strain);
     memory->destroy(max_length);
   }
 }
@@ -90,12 +100,15 @@ void BondPlantCellWall::allocate()
   memory->create(rest, n, "bond:rest");
   memory->create(prestretch, n, "bond:prestretch");
   memory->create(gamma, n, "bond:gamma");
+  memory->create(lamella, n, "bond:lamella");
+  memory->create(break_strain, n, "bond:break_strain");
   memory->create(max_length, n, "bond:max_length");
   for (int i = 0; i < n; i++) {
     setflag[i] = 0;
     modulus[i] = thickness[i] = depth[i] = modulus_area[i] = rest[i] = gamma[i] = 0.0;
-    k_direct[i] = max_length[i] = 0.0;
+    k_direct[i] = max_length[i] = break_strain[i] = 0.0;
     prestretch[i] = 1.0;
+    lamella[i] = 0;
   }
 }
 
@@ -114,11 +127,13 @@ void BondPlantCellWall::coeff(int narg, char **arg)
   const double t_one = stiffness.wall_thickness, depth_one = stiffness.depth;
   int iarg = stiffness.next;
 
-  double rest_one = 0.0, lambda_one = 1.0, gamma_one = 0.0;
+  double rest_one = 0.0, lambda_one = 1.0, gamma_one = 0.0, break_one = 0.0;
+  int lamella_one = 0;
   bool lambda_set = false;
   while (iarg < narg) {
     const bool known = strcmp(arg[iarg], "rest") == 0 || strcmp(arg[iarg], "prestretch") == 0 ||
-        strcmp(arg[iarg], "damping") == 0;
+        strcmp(arg[iarg], "damping") == 0 || strcmp(arg[iarg], "role") == 0 ||
+        strcmp(arg[iarg], "break") == 0;
     if (!known)
       error->all(FLERR, "Bond plantcell/wall: unknown keyword '{}'; expected {}", arg[iarg],
                  COEFF_SYNTAX);
@@ -138,6 +153,17 @@ void BondPlantCellWall::coeff(int narg, char **arg)
       if (lambda_one <= 0.0)
         error->all(FLERR, "Bond plantcell/wall: prestretch {} must be > 0", arg[iarg + 1]);
       lambda_set = true;
+    } else if (strcmp(arg[iarg], "role") == 0) {
+      if (strcmp(arg[iarg + 1], "wall") == 0)
+        lamella_one = 0;
+      else if (strcmp(arg[iarg + 1], "lamella") == 0)
+        lamella_one = 1;
+      else
+        error->all(FLERR, "Bond plantcell/wall: role '{}' must be wall or lamella", arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "break") == 0) {
+      break_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (break_one <= 0.0)
+        error->all(FLERR, "Bond plantcell/wall: break strain {} must be > 0", arg[iarg + 1]);
     } else {
       gamma_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (gamma_one < 0.0)
@@ -147,6 +173,8 @@ void BondPlantCellWall::coeff(int narg, char **arg)
   }
   if (lambda_set && rest_one > 0.0)
     error->all(FLERR, "Bond plantcell/wall: prestretch applies to 'rest geometry' only");
+  if (break_one > 0.0 && !lamella_one)
+    error->all(FLERR, "Bond plantcell/wall: break applies to 'role lamella' links only");
 
   for (int i = ilo; i <= ihi; i++) {
     k_direct[i] = k_one;
@@ -157,6 +185,8 @@ void BondPlantCellWall::coeff(int narg, char **arg)
     rest[i] = rest_one;
     prestretch[i] = lambda_one;
     gamma[i] = gamma_one;
+    lamella[i] = lamella_one;
+    break_strain[i] = break_one;
     setflag[i] = 1;
   }
 }
@@ -169,9 +199,13 @@ void BondPlantCellWall::init_style()
     error->all(FLERR,
                "Bond plantcell/wall needs an atom style with per-atom bond lists "
                "(e.g. atom_style hybrid angle sph), not a molecule template");
-  damped = false;
-  for (int i = 1; i <= atom->nbondtypes; i++)
-    if (setflag[i] && gamma[i] > 0.0) damped = true;
+  damped = any_lamella = breakable = false;
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    if (!setflag[i]) continue;
+    if (gamma[i] > 0.0) damped = true;
+    if (lamella[i]) any_lamella = true;
+    if (break_strain[i] > 0.0) breakable = true;
+  }
   if (damped && !comm->ghost_velocity)
     error->all(FLERR,
                "Bond plantcell/wall: the dashpot (damping > 0) needs ghost-atom "
@@ -261,13 +295,51 @@ void BondPlantCellWall::compute(int eflag, int vflag)
   refresh_stiffness(false);
   ensure_reference();
   const bool per_cell = !cell_rest_factor.empty() || !cell_stiff_factor.empty();
-  if (damped)
-    per_cell ? eval<true, true>(eflag, vflag) : eval<true, false>(eflag, vflag);
-  else
-    per_cell ? eval<false, true>(eflag, vflag) : eval<false, false>(eflag, vflag);
+  // the instantiation for the terms of this run: dashpot, per-cell factors, lamella types
+  auto run = [&](auto damped_tag) {
+    constexpr bool D = decltype(damped_tag)::value;
+    if (any_lamella)
+      per_cell ? eval<D, true, true>(eflag, vflag) : eval<D, false, true>(eflag, vflag);
+    else
+      per_cell ? eval<D, true, false>(eflag, vflag) : eval<D, false, false>(eflag, vflag);
+  };
+  damped ? run(std::true_type{}) : run(std::false_type{});
+
+  // links broken in this step on every rank leave the bond count (write_data, restart)
+  if (breakable) {
+    bigint broken_now = 0;
+    MPI_Allreduce(&broken_step, &broken_now, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    broken_step = 0;
+    if (broken_now) {
+      atom->nbonds -= broken_now;
+      broken_total += broken_now;
+    }
+  }
 }
 
-template <bool DAMPED, bool PER_CELL> void BondPlantCellWall::eval(int eflag, int /*vflag*/)
+/* ----------------------------------------------------------------------
+   bond n of the bond list (atoms i1, i2) fails: type 0 in the list and in the per-atom lists of
+   its owned atoms (with newton_bond off each rank that has the bond does this for its own copy,
+   from the same positions); counted once, on the rank of its first atom's copy
+------------------------------------------------------------------------- */
+
+void BondPlantCellWall::break_link(int n, int i1, int i2)
+{
+  int **bondlist = neighbor->bondlist;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  bondlist[n][2] = 0;
+  auto clear = [&](int i, tagint partner) {
+    for (int m = 0; m < atom->num_bond[i]; m++)
+      if (atom->bond_atom[i][m] == partner) atom->bond_type[i][m] = 0;
+  };
+  clear(i1, tag[i2]);
+  if (i2 < nlocal) clear(i2, tag[i1]);
+  if (force->newton_bond || i2 < nlocal || tag[i1] < tag[i2]) broken_step++;
+}
+
+template <bool DAMPED, bool PER_CELL, bool LAMELLA>
+void BondPlantCellWall::eval(int eflag, int /*vflag*/)
 {
   double **x = atom->x;
   double **v = atom->v;
@@ -285,6 +357,7 @@ template <bool DAMPED, bool PER_CELL> void BondPlantCellWall::eval(int eflag, in
     const int i1 = bondlist[n][0];
     const int i2 = bondlist[n][1];
     const int type = bondlist[n][2];
+    if (type <= 0) continue;
 
     const double delx = x[i1][0] - x[i2][0];
     const double dely = x[i1][1] - x[i2][1];
@@ -293,8 +366,18 @@ template <bool DAMPED, bool PER_CELL> void BondPlantCellWall::eval(int eflag, in
 
     double l_ref, k_ref;
     reference(type, i1, tag[i2], l_ref, k_ref);
-    const double l0 = (PER_CELL ? rest_length_factor(molecule[i1]) : rest_factor) * l_ref;
-    const double k = (PER_CELL ? stiffness_factor(molecule[i1]) : stiff_factor) * k_ref;
+    double l0, k;
+    if (LAMELLA && lamella[type]) {
+      l0 = l_ref;
+      k = k_ref;
+      if (break_strain[type] > 0.0 && r > (1.0 + break_strain[type]) * l0) {
+        break_link(n, i1, i2);
+        continue;
+      }
+    } else {
+      l0 = (PER_CELL ? rest_length_factor(molecule[i1]) : rest_factor) * l_ref;
+      k = (PER_CELL ? stiffness_factor(molecule[i1]) : stiff_factor) * k_ref;
+    }
 
     double fr = spring_force(k, l0, r);
     if (DAMPED) {
@@ -337,8 +420,8 @@ double BondPlantCellWall::single(int type, double rsq, int i, int j, double &ffo
   double l_ref, k_ref;
   reference(type, owner, tag[partner], l_ref, k_ref);
   const tagint cell = atom->molecule_flag ? atom->molecule[owner] : 0;
-  const double l0 = rest_length_factor(cell) * l_ref;
-  const double k = stiffness_factor(cell) * k_ref;
+  const double l0 = rest_factor_of(type, cell) * l_ref;
+  const double k = stiffness_factor_of(type, cell) * k_ref;
   const double r = sqrt(rsq);
   double fr = spring_force(k, l0, r);
   if (gamma[type] > 0.0 && r > 0.0) {
@@ -361,7 +444,8 @@ double BondPlantCellWall::single(int type, double rsq, int i, int j, double &ffo
 double BondPlantCellWall::equilibrium_distance(int type)
 {
   // with `rest geometry`: the longest rest length once the initial lengths are known, else 0
-  const double factor = cell_rest_factor.empty()
+  const double factor = lamella[type] ? 1.0
+      : cell_rest_factor.empty()
       ? rest_factor
       : *std::max_element(cell_rest_factor.begin(), cell_rest_factor.end());
   if (rest[type] > 0.0) return factor * rest[type];
@@ -456,7 +540,7 @@ double BondPlantCellWall::timestep_limit()
     const double mi = inertial_mass(owners[n]);
     const double mj = found[n].mass;
     const tagint cell = atom->molecule_flag ? atom->molecule[owners[n]] : 0;
-    dt = MIN(dt, spring_timestep(stiffness_factor(cell) * k_ref, mi, mj));
+    dt = MIN(dt, spring_timestep(stiffness_factor_of(types[n], cell) * k_ref, mi, mj));
     if (gamma[types[n]] > 0.0) dt = MIN(dt, dashpot_timestep(gamma[types[n]], mi, mj));
   }
   double dt_all;
@@ -486,8 +570,9 @@ void BondPlantCellWall::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
   const int n = atom->nbondtypes;
-  for (double *a : {k_direct, modulus, thickness, depth, rest, prestretch, gamma})
+  for (double *a : {k_direct, modulus, thickness, depth, rest, prestretch, gamma, break_strain})
     fwrite(&a[1], sizeof(double), n, fp);
+  fwrite(&lamella[1], sizeof(int), n, fp);
 }
 
 void BondPlantCellWall::read_restart(FILE *fp)
@@ -495,10 +580,12 @@ void BondPlantCellWall::read_restart(FILE *fp)
   read_restart_settings(fp);
   allocate();
   const int n = atom->nbondtypes;
-  for (double *a : {k_direct, modulus, thickness, depth, rest, prestretch, gamma}) {
+  for (double *a : {k_direct, modulus, thickness, depth, rest, prestretch, gamma, break_strain}) {
     if (comm->me == 0) utils::sfread(FLERR, &a[1], sizeof(double), n, fp, nullptr, error);
     MPI_Bcast(&a[1], n, MPI_DOUBLE, 0, world);
   }
+  if (comm->me == 0) utils::sfread(FLERR, &lamella[1], sizeof(int), n, fp, nullptr, error);
+  MPI_Bcast(&lamella[1], n, MPI_INT, 0, world);
   for (int i = 1; i <= n; i++) {
     modulus_area[i] = modulus[i] > 0.0 && depth[i] > 0.0
         ? stretching_stiffness(modulus[i], thickness[i], depth[i], 1.0)
@@ -511,6 +598,7 @@ void BondPlantCellWall::write_restart_settings(FILE *fp)
 {
   fwrite(&rest_factor, sizeof(double), 1, fp);
   fwrite(&stiff_factor, sizeof(double), 1, fp);
+  fwrite(&broken_total, sizeof(bigint), 1, fp);
 }
 
 void BondPlantCellWall::read_restart_settings(FILE *fp)
@@ -518,9 +606,11 @@ void BondPlantCellWall::read_restart_settings(FILE *fp)
   if (comm->me == 0) {
     utils::sfread(FLERR, &rest_factor, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &stiff_factor, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &broken_total, sizeof(bigint), 1, fp, nullptr, error);
   }
   MPI_Bcast(&rest_factor, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&stiff_factor, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&broken_total, 1, MPI_LMP_BIGINT, 0, world);
 }
 
 /* ----------------------------------------------------------------------
@@ -542,7 +632,10 @@ void BondPlantCellWall::write_data(FILE *fp)
       line += fmt::format(" rest {}", rest[i]);
     else
       line += fmt::format(" rest geometry prestretch {}", prestretch[i]);
-    line += fmt::format(" damping {}\n", gamma[i]);
+    line += fmt::format(" damping {}", gamma[i]);
+    if (lamella[i]) line += " role lamella";
+    if (break_strain[i] > 0.0) line += fmt::format(" break {}", break_strain[i]);
+    line += "\n";
     fputs(line.c_str(), fp);
   }
 }

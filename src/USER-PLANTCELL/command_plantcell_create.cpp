@@ -23,6 +23,7 @@
 #include "force.h"
 #include "irregular.h"
 #include "plantcell_compat.h"
+#include "plantcell_lamella.h"
 #include "plantcell_model.h"
 #include "special.h"
 
@@ -63,14 +64,15 @@ void PlantCellCreate::command(int narg, char **arg)
 
   const Options options = parse_options(narg, arg);
   Scene scene = layout_scene(options);
-  reserve_topology(options);
   assign_ids(scene);
+  const Lamella lamella = find_lamella(options, scene);
+  reserve_topology(options, lamella.per_atom);
 
   // each rank creates its block of cells with their topology; the atoms stay on this rank, at
   // local indices nlocal_previous onwards, until register_atoms migrates them to their owners
   const int nlocal_previous = atom->nlocal;
-  create_cells(options, scene);
-  register_atoms(options, scene, nlocal_previous);
+  create_cells(options, scene, lamella);
+  register_atoms(options, scene, lamella, nlocal_previous);
 
   // per-type masses when every cell shares them (no jitter)
   if (options.jitter == 0.0) set_type_masses(options, scene.cell);
@@ -79,7 +81,7 @@ void PlantCellCreate::command(int narg, char **arg)
   special.build();
 
   MPI_Barrier(world);
-  print_summary(options, scene, MPI_Wtime() - time_start);
+  print_summary(options, scene, lamella, MPI_Wtime() - time_start);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -280,6 +282,12 @@ void PlantCellCreate::parse_keywords(Options &opt, int iarg, int narg, char **ar
       opt.wall_type = type_in(value(), atom->ntypes);
     } else if (key == "bond_type") {
       opt.bond_type = type_in(value(), atom->nbondtypes);
+    } else if (key == "lamella") {
+      if (opt.scene != SceneKind::TISSUE && opt.scene != SceneKind::CLUSTER)
+        error->all(FLERR, "plantcell/create: keyword 'lamella' is for clusters and tissues only");
+      opt.lamella_type = type_in(value(), atom->nbondtypes);
+    } else if (key == "lamella_range") {
+      opt.lamella_range = positive(value());
     } else if (key == "angle_type") {
       opt.angle_type = type_in(value(), atom->nangletypes);
     } else if (key == "angles") {
@@ -325,6 +333,13 @@ void PlantCellCreate::check_options(const Options &opt)
     error->all(FLERR,
                "plantcell/create: no angle types: add 'angle/types 1' to create_box "
                "(or 'angles no')");
+  if (opt.lamella_type == opt.bond_type)
+    error->all(FLERR,
+               "plantcell/create: lamella = {} is the wall's bond type: the links need a bond "
+               "type of their own (create_box ... bond/types 2)",
+               opt.lamella_type);
+  if (opt.lamella_range > 0.0 && opt.lamella_type < 0)
+    error->all(FLERR, "plantcell/create: lamella_range needs lamella (the links' bond type)");
   if (opt.fluid_type == opt.wall_type)
     error->all(FLERR, "plantcell/create: fluid_type and wall_type must differ (both {})",
                opt.fluid_type);
@@ -537,9 +552,10 @@ int PlantCellCreate::ring_angles_per_atom(const Options &opt) const
 
 /* ---------------------------------------------------------------------- */
 
-void PlantCellCreate::reserve_topology(const Options &opt)
+void PlantCellCreate::reserve_topology(const Options &opt, int lamella_per_atom)
 {
-  const int bonds_needed = ring_bonds_per_atom(), angles_needed = ring_angles_per_atom(opt);
+  const int bonds_needed = ring_bonds_per_atom() + lamella_per_atom;
+  const int angles_needed = ring_angles_per_atom(opt);
   if (atom->natoms == 0) {
     // nothing to keep yet: size the topology arrays as read_data does
     if (atom->bond_per_atom < bonds_needed || atom->angle_per_atom < angles_needed) {
@@ -578,13 +594,76 @@ void PlantCellCreate::assign_ids(Scene &scene)
    the atoms of this rank's block of cells, with the wall rings' bonds and angles
 ------------------------------------------------------------------------- */
 
-void PlantCellCreate::create_cells(const Options &opt, const Scene &scene)
+std::pair<int, int> PlantCellCreate::cell_block(const Scene &scene) const
+{
+  const long ncells = scene.ncells();
+  return {(int) (ncells * comm->me / comm->nprocs), (int) (ncells * (comm->me + 1) / comm->nprocs)};
+}
+
+/* ----------------------------------------------------------------------
+   the middle lamella: links between the facing wall particles of neighbouring cells
+   (plantcell_lamella.h), from the geometry alone, so that both cells' ranks find the same links.
+   With newton_bond on a link is stored on the atom of the cell with the lower index, with
+   newton_bond off on both atoms.
+------------------------------------------------------------------------- */
+
+PlantCellCreate::Lamella PlantCellCreate::find_lamella(const Options &opt, const Scene &scene)
+{
+  Lamella lamella;
+  if (opt.lamella_type < 0) return lamella;
+  lamella.range = opt.lamella_range > 0.0 ? opt.lamella_range : scene.gap + scene.cell.wall.spacing();
+  const auto block = cell_block(scene);
+  lamella.links.resize(block.second - block.first);
+  const Vec2 period = {opt.periodic && domain->xperiodic ? domain->prd[0] : 0.0,
+                       opt.periodic && domain->yperiodic ? domain->prd[1] : 0.0};
+  const double reach = 2.0 * scene.max_radius + lamella.range;
+  if (period.x > 0.0 && (period.x <= 2.0 * reach || period.y <= 2.0 * reach))
+    error->all(FLERR,
+               "plantcell/create: the periodic box {:.6g} x {:.6g} is too small for lamella "
+               "links of reach {:.6g} (at least 2 x that in x and y)",
+               period.x, period.y, reach);
+  const int nwall = scene.nwall();
+  std::vector<int> stored(nwall * lamella.links.size(), 0);
+  bigint local_total = 0;
+  std::vector<Vec2> wa(nwall), wb(nwall);
+  for (const CellNeighbours &pair : neighbour_cells(scene.centres, reach, period)) {
+    const bool has_first = pair.first >= block.first && pair.first < block.second;
+    const bool has_second = pair.second >= block.first && pair.second < block.second;
+    if (!has_first && !has_second) continue;
+    for (int k = 0; k < nwall; k++) {
+      wa[k] = scene.position(pair.first, scene.cell.wall_xy[k]);
+      const Vec2 b = scene.position(pair.second, scene.cell.wall_xy[k]);
+      wb[k] = {b.x + pair.shift.x, b.y + pair.shift.y};
+    }
+    const auto links = lamella_links(wa, wb, lamella.range);
+    if (has_first) local_total += (bigint) links.size();
+    auto store = [&](int c, int k, tagint partner) {
+      lamella.links[c - block.first].emplace_back(k, partner);
+      stored[(c - block.first) * nwall + k]++;
+    };
+    for (const LamellaLink &link : links) {
+      if (has_first) store(pair.first, link.a, scene.first_tag(pair.second) + link.b);
+      if (has_second && !force->newton_bond)
+        store(pair.second, link.b, scene.first_tag(pair.first) + link.a);
+    }
+  }
+  const int most = stored.empty() ? 0 : *std::max_element(stored.begin(), stored.end());
+  MPI_Allreduce(&most, &lamella.per_atom, 1, MPI_INT, MPI_MAX, world);
+  MPI_Allreduce(&local_total, &lamella.total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return lamella;
+}
+
+/* ----------------------------------------------------------------------
+   the atoms of this rank's block of cells, with the wall rings' bonds and angles
+------------------------------------------------------------------------- */
+
+void PlantCellCreate::create_cells(const Options &opt, const Scene &scene, const Lamella &lamella)
 {
   atom->nghost = 0;
   atom->avec->clear_bonus();
-  const int ncells = scene.ncells(), nwall = scene.nwall(), natoms_cell = scene.natoms_cell();
-  const int c_begin = (int) ((long) ncells * comm->me / comm->nprocs);
-  const int c_end = (int) ((long) ncells * (comm->me + 1) / comm->nprocs);
+  const int nwall = scene.nwall(), natoms_cell = scene.natoms_cell();
+  const auto block = cell_block(scene);
+  const int c_begin = block.first, c_end = block.second;
   // grow the per-atom arrays once, not DELTA atoms at a time (O(N) for thousands of cells)
   const bigint nlocal_final = atom->nlocal + (bigint) (c_end - c_begin) * natoms_cell;
   if (nlocal_final > MAXSMALLINT)
@@ -613,6 +692,13 @@ void PlantCellCreate::create_cells(const Options &opt, const Scene &scene)
       if (atom->rmass_flag)
         atom->rmass[i] = scale * scale * (wall ? scene.cell.wall_mass : scene.cell.fluid_mass);
       if (wall) add_ring_topology(opt, i, first, k, nwall);
+    }
+    if (lamella.links.empty()) continue;
+    for (const auto &link : lamella.links[c - c_begin]) {
+      const int i = atom->nlocal - natoms_cell + link.first;
+      const int m = atom->num_bond[i]++;
+      atom->bond_type[i][m] = opt.lamella_type;
+      atom->bond_atom[i][m] = link.second;
     }
   }
 }
@@ -652,7 +738,8 @@ void PlantCellCreate::add_ring_topology(const Options &opt, int i, tagint first,
    bookkeeping as create_atoms does, then migrate the atoms to their owners
 ------------------------------------------------------------------------- */
 
-void PlantCellCreate::register_atoms(const Options &opt, const Scene &scene, int nlocal_previous)
+void PlantCellCreate::register_atoms(const Options &opt, const Scene &scene, const Lamella &lamella,
+                                     int nlocal_previous)
 {
   atom->data_fix_compute_variable(nlocal_previous, atom->nlocal);
   const bigint natoms_previous = atom->natoms;
@@ -661,7 +748,7 @@ void PlantCellCreate::register_atoms(const Options &opt, const Scene &scene, int
   const bigint created = atom->natoms - natoms_previous;
   if (created != scene.natoms())
     error->all(FLERR, "plantcell/create: created {} atoms instead of {}", created, scene.natoms());
-  atom->nbonds += scene.nring_bonds();
+  atom->nbonds += scene.nring_bonds() + lamella.total;
   if (opt.angles) atom->nangles += scene.nring_bonds();
   atom->tag_check();
   if (atom->map_style != Atom::MAP_NONE) {
@@ -689,9 +776,15 @@ void PlantCellCreate::set_type_masses(const Options &opt, const CellTemplate &ce
 
 /* ---------------------------------------------------------------------- */
 
-void PlantCellCreate::print_summary(const Options &opt, const Scene &scene, double seconds)
+void PlantCellCreate::print_summary(const Options &opt, const Scene &scene, const Lamella &lamella,
+                                    double seconds)
 {
   if (comm->me != 0) return;
+  if (opt.lamella_type > 0)
+    utils::logmesg(lmp,
+                   "plantcell/create: {} middle-lamella links (bond type {}) between wall "
+                   "particles at most {:.6g} apart\n",
+                   lamella.total, opt.lamella_type, lamella.range);
   const CellTemplate &cell = scene.cell;
   utils::logmesg(lmp,
                  "plantcell/create: {} cell(s) ({}), {} atoms, {} bonds, {} angles\n"
@@ -703,7 +796,8 @@ void PlantCellCreate::print_summary(const Options &opt, const Scene &scene, doub
                  "  atom IDs {}-{}, cell (molecule) IDs {}-{}\n"
                  "  plantcell/create CPU = {:.3f} seconds\n",
                  scene.ncells(), opt.unit_cells ? "unit cells" : "cells", scene.natoms(),
-                 scene.nring_bonds(), opt.angles ? scene.nring_bonds() : 0, scene.nwall(),
+                 scene.nring_bonds() + lamella.total, opt.angles ? scene.nring_bonds() : 0,
+                 scene.nwall(),
                  scene.nfluid(), cell.wall.diameter, cell.wall.spacing(), cell.fluid_spacing,
                  cell.fluid_inset, scene.gap, scene.pitch, cell.fluid_mass, cell.wall_mass,
                  opt.density, opt.wall_density, opt.thickness, cell.fluid_mass * scene.nfluid(),

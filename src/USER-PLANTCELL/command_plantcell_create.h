@@ -56,6 +56,8 @@ class PlantCellCreate : public Command {
     double density = -1.0, wall_density = -1.0, thickness = -1.0;
     double turgor = -1.0;        // density from the fluid model's equation of state at this turgor
     double resolution = 1.0;     // particle spacing over the seed's: counts / f (wall), / f^2 (fluid)
+    int lamella_type = -1;          // bond type of the middle-lamella links, -1: no links
+    double lamella_range = -1.0;    // longest link (distance), -1: gap + one wall spacing
   };
 
   // one cell of the scene, before jitter: wall ring and fluid positions about its centre
@@ -93,6 +95,15 @@ class PlantCellCreate : public Command {
     }
   };
 
+  // the middle-lamella links of this rank's cells: for local cell c (c - block first), each link
+  // as (wall index in the cell, partner atom ID), stored on this cell's atom
+  struct Lamella {
+    std::vector<std::vector<std::pair<int, tagint>>> links;
+    int per_atom = 0;     // most links stored on one atom (all ranks)
+    bigint total = 0;     // links of the scene
+    double range = 0.0;
+  };
+
   void check_box_and_atom_style();
   Options parse_options(int narg, char **arg);
   void parse_keywords(Options &, int iarg, int narg, char **arg);
@@ -107,16 +118,19 @@ class PlantCellCreate : public Command {
   void place_periodic_tissue(const Options &, Scene &);
   void place_centred(const Options &, Scene &);
 
+  // the cells this rank builds: [first, end)
+  std::pair<int, int> cell_block(const Scene &) const;
+  Lamella find_lamella(const Options &, const Scene &);
   int ring_bonds_per_atom() const;
   int ring_angles_per_atom(const Options &) const;
-  void reserve_topology(const Options &);
+  void reserve_topology(const Options &, int lamella_per_atom);
   void assign_ids(Scene &);
 
-  void create_cells(const Options &, const Scene &);
+  void create_cells(const Options &, const Scene &, const Lamella &);
   void add_ring_topology(const Options &, int i, tagint first, int k, int nwall);
-  void register_atoms(const Options &, const Scene &, int nlocal_previous);
+  void register_atoms(const Options &, const Scene &, const Lamella &, int nlocal_previous);
   void set_type_masses(const Options &, const CellTemplate &);
-  void print_summary(const Options &, const Scene &, double seconds);
+  void print_summary(const Options &, const Scene &, const Lamella &, double seconds);
 };
 
 }    // namespace LAMMPS_NS

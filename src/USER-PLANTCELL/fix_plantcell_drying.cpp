@@ -77,8 +77,9 @@ std::string joined(const std::vector<double> &values)
 // fix plantcell/drying, Calibration)
 constexpr double DEFAULT_SOLIDS = 0.48, DEFAULT_CONTRACTION = 0.16;
 // version of the restart record (1: no per-cell rates; 2: the thickness and the kernel kept by
-// the fix; 3: the fluid model owns them, rows carry their column count)
-constexpr int RESTART_FORMAT = 3;
+// the fix; 3: the fluid model owns them, rows carry their column count; 4: the fresh per-cell
+// metrics of the tissue columns)
+constexpr int RESTART_FORMAT = 4;
 enum CommStage { COMM_MASS, COMM_RHO };
 
 // the keywords' settings before the stage control exists
@@ -101,7 +102,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), solids(DEFAULT_SOLIDS), thickness_law(ThicknessLaw::PLANE_STRAIN),
     contraction(DEFAULT_CONTRACTION), stiffening(0.0), virial_correction(0), virial_given(false), control({1.0}, 1, 1, 1e-3, 1e-5), x_applied(1.0),
     stage_start(-1), have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0),
-    ref_roundness(0.0), fresh_mass(0.0), thickness_ratio(1.0), cell(nullptr), fluid(nullptr),
+    ref_roundness(0.0), ref_tissue_area(0.0), fresh_mass(0.0), thickness_ratio(1.0), cell(nullptr), fluid(nullptr),
     list(nullptr), ambient(0.0), stopped_run(false), rates_evaluated(false),
     stage_wall_start(0.0), comm_stage(COMM_MASS)
 {
@@ -394,14 +395,7 @@ void FixPlantCellDrying::setup(int)
                "were made for another slab thickness than pair_style plantcell/sph's",
                fill, fluid->slab_thickness());
   // without a fresh stage (x = 1) in the schedule the input state is the reference
-  if (!have_reference && control.schedule()[0] < 1.0) {
-    const double *m = measure();
-    ref_area = m[CellCol::AREA];
-    ref_diameter = m[CellCol::DIAMETER];
-    ref_perimeter = m[CellCol::PERIMETER];
-    ref_roundness = m[CellCol::ROUNDNESS];
-    have_reference = true;
-  }
+  if (!have_reference && control.schedule()[0] < 1.0) take_reference(measure());
   if (stage_start < 0) {
     stage_start = update->ntimestep;
     control.start_stage();
@@ -667,13 +661,7 @@ void FixPlantCellDrying::finish_stage(bool converged)
 void FixPlantCellDrying::fill_row(bool converged, StageReport::Row &row)
 {
   const double *m = measure();
-  if (!have_reference) {
-    ref_area = m[CellCol::AREA];
-    ref_diameter = m[CellCol::DIAMETER];
-    ref_perimeter = m[CellCol::PERIMETER];
-    ref_roundness = m[CellCol::ROUNDNESS];
-    have_reference = true;
-  }
+  if (!have_reference) take_reference(m);
   const bigint steps = update->ntimestep - stage_start;
   const double thickness = fluid->slab_thickness();
   // mean spacing of the group's particles now: cell area per particle
@@ -711,12 +699,91 @@ void FixPlantCellDrying::fill_row(bool converged, StageReport::Row &row)
   // (+ 0.0: no -0 in the rows when the load is 0 and the turgor negative)
   row[S::NEIGHBOR_LOAD] = force_theory != 0.0 ? neighbor_tension() / force_theory + 0.0 : 0.0;
   row[S::RESIDUAL] = force_residual(m);
+  row[S::BROKEN] = 0.0;
+  for (const WallModel *w : walls) row[S::BROKEN] += w->broken_links();
+  fill_tissue_columns(row, row[S::AREA_RATIO]);
   for (int c = 0; c < S::COUNT; c++)
     if (!std::isfinite(row[c]))
       error->all(FLERR,
                  "Fix plantcell/drying: stage {} (x = {}): its row's {} is {}; the run has left "
                  "the model's range (check the inputs' magnitudes and the time-step limits)",
                  control.stage() + 1, row[S::MOISTURE], STAGE_COLUMNS[c].name, row[c]);
+}
+
+/* ----------------------------------------------------------------------
+   the fresh state: the cluster means, each cell's metrics and the tissue layout
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::take_reference(const double *m)
+{
+  ref_area = m[CellCol::AREA];
+  ref_diameter = m[CellCol::DIAMETER];
+  ref_perimeter = m[CellCol::PERIMETER];
+  ref_roundness = m[CellCol::ROUNDNESS];
+  const int ncells = cell->cell_count();
+  const int columns[5] = {CellCol::AREA, CellCol::ROUNDNESS, CellCol::CENTROID_X,
+                          CellCol::CENTROID_Y, CellCol::DIAMETER};
+  ref_cells.assign(5 * (size_t) ncells, 0.0);
+  for (int c = 0; c < ncells; c++)
+    for (int k = 0; k < 5; k++) ref_cells[5 * c + k] = cell->cell_row(c)[columns[k]];
+  set_layout();
+  have_reference = true;
+}
+
+/* ----------------------------------------------------------------------
+   the tissue layout (plantcell_tissue.h) of the cells with a wall ring, from their fresh
+   centroids and diameters, and the fresh outline area
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::set_layout()
+{
+  std::vector<Vec2> centroids;
+  std::vector<double> diameters, areas;
+  for (size_t c = 0; 5 * c < ref_cells.size(); c++) {
+    centroids.push_back({ref_cells[5 * c + 2], ref_cells[5 * c + 3]});
+    diameters.push_back(ref_cells[5 * c + 4]);
+    areas.push_back(ref_cells[5 * c]);
+  }
+  layout = tissue_layout(centroids, diameters);
+  ref_tissue_area = tissue_measure(layout, centroids, areas).outline_area;
+}
+
+/* ----------------------------------------------------------------------
+   the tissue columns of a row: bulk area and porosity, spreads of the cells' own ratios (cells
+   with a fresh wall ring)
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::fill_tissue_columns(StageReport::Row &row, double area_ratio)
+{
+  using S = StageCol;
+  const int ncells = std::min(cell->cell_count(), (int) (ref_cells.size() / 5));
+  std::vector<Vec2> centroids(ncells);
+  std::vector<double> areas(ncells), area_ratios, roundness_ratios;
+  std::vector<double> by_part[2][2];    // [inner?][area, roundness]
+  for (int c = 0; c < ncells; c++) {
+    const double *m = cell->cell_row(c);
+    centroids[c] = {m[CellCol::CENTROID_X], m[CellCol::CENTROID_Y]};
+    areas[c] = m[CellCol::AREA];
+    if (!(ref_cells[5 * c] > 0.0 && ref_cells[5 * c + 1] > 0.0 && m[CellCol::NWALL] >= 3.0))
+      continue;
+    const double a = m[CellCol::AREA] / ref_cells[5 * c];
+    const double r = m[CellCol::ROUNDNESS] / ref_cells[5 * c + 1];
+    area_ratios.push_back(a);
+    roundness_ratios.push_back(r);
+    by_part[(int) layout.inner[c]][0].push_back(a);
+    by_part[(int) layout.inner[c]][1].push_back(r);
+  }
+  const TissueMeasure tissue = tissue_measure(layout, centroids, areas);
+  row[S::TISSUE_AREA_RATIO] =
+      layout.has_outline() && ref_tissue_area > 0.0 ? tissue.outline_area / ref_tissue_area : area_ratio;
+  row[S::POROSITY] = tissue.porosity();
+  const Spread a = spread(area_ratios), r = spread(roundness_ratios);
+  row[S::AREA_SD] = a.sd, row[S::AREA_MIN] = a.min, row[S::AREA_MAX] = a.max;
+  row[S::ROUNDNESS_SD] = r.sd, row[S::ROUNDNESS_MIN] = r.min, row[S::ROUNDNESS_MAX] = r.max;
+  row[S::AREA_INNER] = spread(by_part[1][0]).mean;
+  row[S::AREA_BOUNDARY] = spread(by_part[0][0]).mean;
+  row[S::ROUNDNESS_INNER] = spread(by_part[1][1]).mean;
+  row[S::ROUNDNESS_BOUNDARY] = spread(by_part[0][1]).mean;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -998,6 +1065,8 @@ void FixPlantCellDrying::write_restart(FILE *file)
               fresh_mass, thickness_ratio, s.convergence.ke_peak,
               s.convergence.previous_metric, (double) s.convergence.have_metric});
   report.pack(buf);
+  buf.push_back((double) ref_cells.size());
+  buf.insert(buf.end(), ref_cells.begin(), ref_cells.end());
   buf.push_back((double) cell_rates.size());
   buf.insert(buf.end(), cell_rates.begin(), cell_rates.end());
   if (comm->me == 0) {
@@ -1041,6 +1110,10 @@ void FixPlantCellDrying::restart(char *raw)
   if (!report.unpack(buf, k))
     error->all(FLERR, "Fix plantcell/drying: the restart file's stage rows do not have {} columns",
                (int) StageCol::COUNT);
+  const size_t nref = (size_t) buf[k++];
+  ref_cells.assign(buf + k, buf + k + nref);
+  k += nref;
+  set_layout();
   const size_t ncells = (size_t) buf[k++];
   cell_rates.assign(buf + k, buf + k + ncells);
 }

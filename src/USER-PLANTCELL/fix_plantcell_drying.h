@@ -17,6 +17,8 @@ FixStyle(plantcell/drying,FixPlantCellDrying);
 #include "plantcell_drying.h"
 #include "plantcell_stage_report.h"
 
+#include "plantcell_tissue.h"
+
 #include <string>
 #include <vector>
 
@@ -63,6 +65,11 @@ class FixPlantCellDrying : public Fix {
   bigint stage_start;         // time step at which the stage began
   bool have_reference;        // reference (fresh) metrics measured
   double ref_area, ref_diameter, ref_perimeter, ref_roundness;
+  // fresh per-cell area, roundness, centroid x and y and diameter (cell c at 5c), the tissue
+  // layout from them and its outline area
+  std::vector<double> ref_cells;
+  PlantCell::TissueLayout layout;
+  double ref_tissue_area;
   double fresh_mass;          // fresh total mass of the group
   double thickness_ratio;     // T/T0 (the thickness law; T0 = the pair style's thickness)
   PlantCell::StageReport report;
@@ -93,6 +100,9 @@ class FixPlantCellDrying : public Fix {
   double moisture_of_cell(double x, tagint molecule) const;
   // measurement and reporting
   const double *measure();
+  void take_reference(const double *metrics);
+  void set_layout();
+  void fill_tissue_columns(PlantCell::StageReport::Row &row, double area_ratio);
   void check_finite(const double *metrics, const char *where);
   void fill_row(bool converged, PlantCell::StageReport::Row &row);
   double neighbor_tension();

@@ -94,7 +94,9 @@ struct StageCol {
   enum : int {
     STAGE, MOISTURE, AREA_RATIO, DIAMETER_RATIO, PERIMETER_RATIO, ROUNDNESS_RATIO, ELONGATION,
     COMPACTNESS, TURGOR, DENSITY, CONSISTENCY, LEAKS, MIN_DISTANCE, NEIGH_MAX, MASS_RATIO,
-    THICKNESS, STEPS, CONVERGED, WALL_TIME, NEIGHBOR_LOAD, RESIDUAL, COUNT
+    THICKNESS, STEPS, CONVERGED, WALL_TIME, NEIGHBOR_LOAD, RESIDUAL, BROKEN,
+    TISSUE_AREA_RATIO, POROSITY, AREA_SD, AREA_MIN, AREA_MAX, ROUNDNESS_SD, ROUNDNESS_MIN,
+    ROUNDNESS_MAX, AREA_INNER, AREA_BOUNDARY, ROUNDNESS_INNER, ROUNDNESS_BOUNDARY, COUNT
   };
 };
 
@@ -125,6 +127,21 @@ constexpr ColumnInfo STAGE_COLUMNS[StageCol::COUNT] = {
     {"residual", "",
      "force residual: largest force on an atom over p T s (p the fluid's absolute pressure, s the "
      "particle spacing); 0 at a mechanical equilibrium"},
+    {"broken", "", "middle-lamella links broken so far (bond_style plantcell/wall role lamella)"},
+    {"A_t/A_t0", "",
+     "bulk tissue area: area of the outline through the boundary cells' centroids over its fresh "
+     "value (A/A0 without an outline)"},
+    {"porosity", "", "intercellular void fraction inside the outline (0 without an outline)"},
+    {"A/A0_sd", "", "standard deviation over the cells of each cell's area over its fresh area"},
+    {"A/A0_min", "", "smallest cell area over its fresh area"},
+    {"A/A0_max", "", "largest cell area over its fresh area"},
+    {"R/R0_sd", "", "standard deviation over the cells of each cell's roundness over its fresh one"},
+    {"R/R0_min", "", "smallest cell roundness over its fresh one"},
+    {"R/R0_max", "", "largest cell roundness over its fresh one"},
+    {"A/A0_inner", "", "mean over the inner cells (six neighbours) of the cell area ratio"},
+    {"A/A0_boundary", "", "mean over the boundary cells of the cell area ratio (0: none)"},
+    {"R/R0_inner", "", "mean over the inner cells of the cell roundness ratio"},
+    {"R/R0_boundary", "", "mean over the boundary cells of the cell roundness ratio (0: none)"},
 };
 
 }    // namespace PlantCell

@@ -106,6 +106,9 @@ class WallModel {
   // largest stable explicit time step of the wall springs (each bond with its own stiffness
   // factor), over all ranks (collective call)
   virtual double timestep_limit() = 0;
+  // middle-lamella links (bonds between cells) broken so far, all ranks; the drying factors
+  // above act on wall bonds only, never on lamella links
+  virtual double broken_links() const = 0;
 };
 
 // angle_style plantcell/bend: wall bending

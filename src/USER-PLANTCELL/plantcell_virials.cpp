@@ -10,9 +10,11 @@
 #include "plantcell_virials.h"
 
 #include "atom.h"
+#include "bond.h"
 #include "domain.h"
 #include "force.h"
 #include "lammps.h"
+#include "neighbor.h"
 #include "plantcell_compat.h"
 #include "plantcell_gradient.h"
 #include "plantcell_model.h"
@@ -106,6 +108,23 @@ void cell_neighbor_virials(LAMMPS *lmp, const FluidModel &fluid,
     auto end = [](int, const Row &) {};
     auto sums = make_visitor(begin, pair, end);
     for_each_pair(fluid.neighbor_list(), rules, PairAtoms{atom->type, mol}, AtomPositions{x}, sums);
+
+    // the middle-lamella links: bonds between atoms of different cells (the bond list holds
+    // each one once per rank, its first atom owned, with closest-image coordinates)
+    Bond *bond = lmp->force->bond;
+    if (bond && atom->molecular == Atom::MOLECULAR) {
+      int **bondlist = lmp->neighbor->bondlist;
+      const int newton_bond = lmp->force->newton_bond;
+      for (int n = 0; n < lmp->neighbor->nbondlist; n++) {
+        const int i1 = bondlist[n][0], i2 = bondlist[n][1], type = bondlist[n][2];
+        if (type <= 0 || mol[i1] == mol[i2]) continue;
+        const double dx = x[i1][0] - x[i2][0], dy = x[i1][1] - x[i2][1], dz = x[i1][2] - x[i2][2];
+        double fbond = 0.0;
+        bond->single(type, dx * dx + dy * dy + dz * dz, i1, i2, fbond);
+        add(i1, mol[i1], fbond * dx, fbond * dy, fbond * dz);
+        if (newton_bond || i2 < nlocal) add(i2, mol[i2], -fbond * dx, -fbond * dy, -fbond * dz);
+      }
+    }
   }
   MPI_Allreduce(local.data(), per_molecule.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM,
                 lmp->world);

@@ -31,7 +31,8 @@ void cell_virial_volumes(LAMMPS_NS::LAMMPS *lmp, const FluidModel &fluid,
                          std::vector<double> &per_molecule);
 
 // sum over the atoms i of every cell m of (x_i - c_m) . F_i^other, the virial of the forces that
-// atoms of OTHER cells exert (the LAW terms between cells) about its centroid c_m =
+// atoms of OTHER cells exert (the LAW terms between cells and the bonds between cells: the
+// middle-lamella links) about its centroid c_m =
 // (centroid_xy[2m], centroid_xy[2m + 1]) (unwrapped)
 void cell_neighbor_virials(LAMMPS_NS::LAMMPS *lmp, const FluidModel &fluid,
                            const std::vector<double> &centroid_xy,

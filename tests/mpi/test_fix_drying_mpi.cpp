@@ -1,8 +1,10 @@
 // fix plantcell/drying through a capped schedule: the stage rows on this communicator equal
-// those of a serial run (MPI_COMM_SELF) to 1e-6, also with the virial correction, and with
-// per-cell rates on three cells (where every atom's mass is the serial one bit for bit).
+// those of a serial run (MPI_COMM_SELF) to 1e-6, also with the virial correction, with breaking
+// lamella links between seven cells, and with per-cell rates on three cells (where every atom's
+// mass is the serial one bit for bit).
 #include "drying_deck.h"
 #include "drying_rows.h"
+#include "lamella_deck.h"
 #include "plantcell_test.h"
 
 #include "variable.h"
@@ -84,6 +86,17 @@ TEST_F(FixDryingMPI, SevenCellRowsWithTheNeighborLoadEqualSerial)
                                 1e-6);
   // the turgid stage of a cluster: the neighbors' adhesion carries part of the wall tension
   EXPECT_GT(std::fabs(evaluate("f_dry[1][" + std::to_string(NEIGHBOR_LOAD + 1) + "]")), 1e-4);
+}
+
+// seven cells joined by breakable lamella links: the links live on the ranks of their first
+// atoms, break on every rank that holds a copy from the same positions, and are counted once;
+// the bulk area, porosity and spreads are computed from the reduced per-cell rows
+TEST_F(FixDryingMPI, SevenCellsWithBreakingLamellaEqualSerial)
+{
+  expect_deck_rows_equal_serial(lamella_deck("cluster", 300.0, drying_setup(), "break 0.45") +
+                                    "group fluid type 1\n" + capped_fix("max_steps 300") + "\n",
+                                1e-6);
+  EXPECT_GT(evaluate("f_dry[4][" + std::to_string(BROKEN + 1) + "]"), 0.0);
 }
 
 // per-cell rates: the rates are reduced by min/max over the ranks (exact), so every atom's mass

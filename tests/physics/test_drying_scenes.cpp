@@ -85,7 +85,7 @@ TEST_F(DryingScenes, UnitCellDriesWithFixedNeighborhoods)
   EXPECT_NE(lmp->modify->find_fix("fn"), -1);    // FN-SPH neighbor mode by default
   // the heavier unit-cell particles are less damped: 2000 steps after a 2-increment ramp the
   // fluid still oscillates (dmin 0.25 there; 0.71 or more at the ends of the example's stages)
-  expect_sound_stage(0.49, 0.1);
+  expect_sound_stage(0.48, 0.1);    // the seven cells' laws
 }
 
 // the turgid stage of the unit cell (relaxed to equilibrium by FIRE): the wall particles' own
@@ -94,9 +94,9 @@ TEST_F(DryingScenes, UnitCellDriesWithFixedNeighborhoods)
 TEST_F(DryingScenes, UnitCellWallCarriesTheTurgorWithTheMirroredWallPressure)
 {
   command(example("unitcell", "schedule 1.0"));    // mirror: the pair style's default
-  // kPa: the converged turgid state (184.8 at force_tol 3e-3, 184.6 at 1e-3; the built-in
-  // 200.4 kPa was set for the earlier, capped viscous relaxation, which stopped at 187)
-  EXPECT_NEAR(row(1, TURGOR), 184.7, 1.0);
+  // kPa: the converged turgid state (192.8 at force_tol 3e-3 from the built-in 225 kPa, which the
+  // unit-cell calibration fitted; the seven cells reach 188.9)
+  EXPECT_NEAR(row(1, TURGOR), 192.8, 1.0);
   EXPECT_LT(std::fabs(row(1, CONSIST)), 0.01);    // 0.21 % measured
   lmp.reset(make_lammps(MPI_COMM_WORLD));
   command(example("unitcell", "schedule 1.0",
@@ -108,7 +108,8 @@ TEST_F(DryingScenes, UnitCellWallCarriesTheTurgorWithTheMirroredWallPressure)
 // cluster is consistency = neighbor load (the adhesion's virial about the cell's centroid over
 // its perimeter), and at the equilibrium of a free cluster the adhesion carries almost no load
 // (+0.02 % measured; the capped viscous stage of 16 us, still contracting, showed +2.1 %);
-// without adhesion the load is exactly 0
+// the lamella links are at their created length in the turgid state (+0.011 % with them);
+// without adhesion and links the load is exactly 0
 TEST_F(DryingScenes, SevenCellsWallBalanceIncludesTheNeighborLoad)
 {
   command(example("sevencell", "schedule 1.0"));
@@ -116,10 +117,11 @@ TEST_F(DryingScenes, SevenCellsWallBalanceIncludesTheNeighborLoad)
   EXPECT_LT(std::fabs(row(1, NEIGHBOR_LOAD)), 0.005);
   EXPECT_LT(std::fabs(row(1, CONSIST) - row(1, NEIGHBOR_LOAD)), 0.005);    // 0.24 % measured
   lmp.reset(make_lammps(MPI_COMM_WORLD));
-  // the adhesion law off (D = 0)
+  // the adhesion law off (D = 0), no lamella links
   command(example("sevencell", "schedule 1.0",
                   {{"protoplasm wall    # type 1 fluid, type 2 wall",
-                    "protoplasm wall\npair_coeff 2 2 adhesion 0.0 5.4 8.0 4 2"}}));
+                    "protoplasm wall\npair_coeff 2 2 adhesion 0.0 5.4 8.0 4 2"},
+                   {"turgor ${turgor} lamella 2", "turgor ${turgor}"}}));
   EXPECT_EQ(row(1, NEIGHBOR_LOAD), 0.0);
   EXPECT_LT(std::fabs(row(1, CONSIST)), 0.005);
 }

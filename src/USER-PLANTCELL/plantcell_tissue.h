@@ -1,0 +1,131 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-PLANTCELL package for LAMMPS (https://www.lammps.org/): plant tissue drying with SPH + DEM.
+   Distributed under the GNU General Public License, version 2 (as LAMMPS is).
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: USER-PLANTCELL developers
+
+   Tissue-scale metrics of a patch of cells (pure, no LAMMPS), from the cells' centroids and
+   areas. The layout is taken once, on the fresh patch:
+   - neighbours: two cells whose centroids are closer than NEIGHBOUR_REACH x their mean
+     equivalent diameter (the hexagonal packing's six neighbours, not the next shell at sqrt(3)
+     pitches);
+   - boundary cells: fewer than six neighbours; the others are inner cells;
+   - the outline: the polygon through the boundary cells' centroids, in the order of their angle
+     about the patch's mean centroid (a star-shaped patch: clusters and rectangular tissues).
+   Each stage then measures with that layout:
+   - bulk tissue area A_t: the outline polygon's area (its ratio to the fresh one is the bulk
+     shrinkage of the patch, whatever happens inside it);
+   - the cell area inside the outline: every inner cell, and of a boundary cell the share
+     theta/(2 pi) of its area, theta the outline's interior angle at its centroid (exact for
+     round cells: the outline cuts a round cell along two rays from its centre);
+   - porosity: 1 - (cell area inside) / A_t, the intercellular void fraction (fresh hexagonal
+     packing of circles of diameter D at pitch p: 1 - pi D^2 / (2 sqrt(3) p^2)).
+   A patch with fewer than three boundary cells has no outline (single cell, unit cell).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PLANTCELL_TISSUE_H
+#define LMP_PLANTCELL_TISSUE_H
+
+#include "plantcell_lamella.h"
+#include "plantcell_polygon.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace PlantCell {
+
+constexpr double NEIGHBOUR_REACH = 1.25;
+
+struct TissueLayout {
+  std::vector<int> outline;    // boundary cells in counter-clockwise order
+  std::vector<char> inner;     // per cell: 1 inner, 0 boundary
+  bool has_outline() const { return outline.size() >= 3; }
+};
+
+inline TissueLayout tissue_layout(const std::vector<Vec2> &centroids,
+                                  const std::vector<double> &diameters)
+{
+  const int n = (int) centroids.size();
+  TissueLayout layout;
+  layout.inner.assign(n, 0);
+  if (n == 0) return layout;
+  const double largest = *std::max_element(diameters.begin(), diameters.end());
+  std::vector<int> neighbours(n, 0);
+  for (const CellNeighbours &p :
+       neighbour_cells(centroids, NEIGHBOUR_REACH * largest, {0.0, 0.0})) {
+    const double dx = centroids[p.second].x - centroids[p.first].x;
+    const double dy = centroids[p.second].y - centroids[p.first].y;
+    const double reach = NEIGHBOUR_REACH * 0.5 * (diameters[p.first] + diameters[p.second]);
+    if (dx * dx + dy * dy < reach * reach) neighbours[p.first]++, neighbours[p.second]++;
+  }
+  Vec2 centre{0.0, 0.0};
+  for (const Vec2 &c : centroids) centre.x += c.x / n, centre.y += c.y / n;
+  for (int c = 0; c < n; c++) {
+    layout.inner[c] = neighbours[c] >= 6;
+    if (!layout.inner[c]) layout.outline.push_back(c);
+  }
+  auto angle = [&](int c) {
+    return std::atan2(centroids[c].y - centre.y, centroids[c].x - centre.x);
+  };
+  std::stable_sort(layout.outline.begin(), layout.outline.end(), [&](int a, int b) {
+    return angle(a) < angle(b);
+  });
+  if (!layout.has_outline()) std::fill(layout.inner.begin(), layout.inner.end(), 1);
+  return layout;
+}
+
+struct TissueMeasure {
+  double outline_area = 0.0;    // A_t
+  double cell_area = 0.0;       // cell area inside the outline
+  double porosity() const { return outline_area > 0.0 ? 1.0 - cell_area / outline_area : 0.0; }
+};
+
+inline TissueMeasure tissue_measure(const TissueLayout &layout, const std::vector<Vec2> &centroids,
+                                    const std::vector<double> &areas)
+{
+  TissueMeasure m;
+  if (!layout.has_outline()) return m;
+  const int nb = (int) layout.outline.size();
+  for (int k = 0; k < nb; k++) {
+    const Vec2 &p = centroids[layout.outline[k]], &q = centroids[layout.outline[(k + 1) % nb]];
+    m.outline_area += 0.5 * (p.x * q.y - q.x * p.y);
+  }
+  for (size_t c = 0; c < areas.size(); c++)
+    if (layout.inner[c]) m.cell_area += areas[c];
+  for (int k = 0; k < nb; k++) {
+    const Vec2 &a = centroids[layout.outline[(k + nb - 1) % nb]];
+    const Vec2 &v = centroids[layout.outline[k]];
+    const Vec2 &b = centroids[layout.outline[(k + 1) % nb]];
+    // interior angle of a counter-clockwise polygon at v: pi less the turn from a->v to v->b
+    const double s1x = v.x - a.x, s1y = v.y - a.y, s2x = b.x - v.x, s2y = b.y - v.y;
+    const double turn = std::atan2(s1x * s2y - s1y * s2x, s1x * s2x + s1y * s2y);
+    m.cell_area += areas[layout.outline[k]] * (M_PI - turn) / (2.0 * M_PI);
+  }
+  return m;
+}
+
+// mean, standard deviation (population), smallest and largest of a sample
+struct Spread {
+  double mean = 0.0, sd = 0.0, min = 0.0, max = 0.0;
+  int count = 0;
+};
+
+inline Spread spread(const std::vector<double> &values)
+{
+  Spread s;
+  s.count = (int) values.size();
+  if (values.empty()) return s;
+  s.min = *std::min_element(values.begin(), values.end());
+  s.max = *std::max_element(values.begin(), values.end());
+  for (double v : values) s.mean += v / s.count;
+  for (double v : values) s.sd += (v - s.mean) * (v - s.mean) / s.count;
+  s.sd = std::sqrt(s.sd);
+  return s;
+}
+
+}    // namespace PlantCell
+
+#endif
