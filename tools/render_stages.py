@@ -3,14 +3,16 @@
 each cell's wall ring drawn as a closed line in its own colour, its fluid as points, and the
 middle-lamella links (bonds between cells) as short black lines.
 
-  render_stages.py DUMP STAGES.csv --data DATA --out PNG [--title TEXT] [--fluid-every N]
-  render_stages.py DUMP --frames 0,-1 --data DATA --out PNG
+  render_stages.py --run DUMP STAGES.csv DATA [--run ...] --out PNG [--title TEXT]
+                   [--labels A,B] [--fluid-every N]
+  render_stages.py --run DUMP - DATA --frames 0,-1 --out PNG
 
-DUMP: a text dump with columns id mol type x y (dump custom, as the drying examples write).
-STAGES.csv: the fix plantcell/drying table; each stage is drawn at the last dump frame at or before
-its end step (the steps column summed). DATA: the write_data file of the same atoms (their bonds:
-the wall rings, whose first wall type tells the wall atoms, and the lamella links, which join
-different cells). Prints, per panel, the longest lamella link and the number of cells.
+One row of panels per --run. DUMP: a text dump with columns id mol type x y (dump custom, as the
+drying examples write). STAGES.csv: the fix plantcell/drying table; each stage is drawn at the
+last dump frame at or before its end step (the steps column summed). DATA: the write_data file of
+the same atoms, atom_style hybrid angle sph as in the examples (its bonds: those within a cell
+are the wall ring, those between cells the middle-lamella links). Prints, per panel, the number
+of cells and lamella links and the longest link.
 Needs matplotlib (Debian's python3-matplotlib).
 """
 import argparse
@@ -121,46 +123,50 @@ def draw(ax, atoms, ring, lamella, fluid_every, title):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("dump")
-    p.add_argument("csv", nargs="?")
-    p.add_argument("--data", required=True)
+    p.add_argument("--run", nargs=3, action="append", required=True, metavar=("DUMP", "CSV", "DATA"))
+    p.add_argument("--labels", default="", help="comma-separated row labels")
     p.add_argument("--out", required=True)
     p.add_argument("--frames", help="comma-separated frame indices instead of the stages (e.g. 0,-1)")
     p.add_argument("--title", default="")
     p.add_argument("--fluid-every", type=int, default=1, help="draw every Nth fluid particle")
+    p.add_argument("--dpi", type=int, default=130)
     args = p.parse_args()
 
-    steps = frame_steps(args.dump)
-    if not steps:
-        sys.exit(f"render_stages: no frames in {args.dump}")
-    panels = []
-    if args.frames:
-        for k in args.frames.split(","):
-            panels.append((f"step {steps[int(k)]}", steps[int(k)]))
-    else:
-        if not args.csv:
-            sys.exit("render_stages: give the stage CSV or --frames")
-        for x, end in stage_steps(args.csv, steps[0]):
-            at = max(s for s in steps if s <= end)
-            panels.append((f"x = {x:g}", at))
-    ring, lamella = read_bonds(args.data)
-    wanted = {s for _, s in panels}
-    frames = dict(read_frames(args.dump, wanted))
-    fig, axes = plt.subplots(1, len(panels), figsize=(3.2 * len(panels), 3.4), squeeze=False)
-    # one frame of reference for all panels: the first panel's extent
-    for ax, (label, step) in zip(axes[0], panels):
-        longest, ncells = draw(ax, frames[step], ring, lamella, args.fluid_every, label)
-        print(f"{label}: step {step}, {ncells} cells, {len(lamella)} lamella links, longest "
-              f"{longest:.3f} (distance units)")
-    x0, x1 = axes[0][0].get_xlim()
-    y0, y1 = axes[0][0].get_ylim()
-    for ax in axes[0]:
-        ax.set_xlim(x0, x1)
-        ax.set_ylim(y0, y1)
+    labels = args.labels.split(",") if args.labels else [""] * len(args.run)
+    rows = []
+    for dump, csv_path, data in args.run:
+        steps = frame_steps(dump)
+        if not steps:
+            sys.exit(f"render_stages: no frames in {dump}")
+        if args.frames:
+            panels = [(f"step {steps[int(k)]}", steps[int(k)]) for k in args.frames.split(",")]
+        else:
+            panels = [(f"x = {x:g}", max(s for s in steps if s <= end))
+                      for x, end in stage_steps(csv_path, steps[0])]
+        rows.append((dump, data, panels))
+    ncols = max(len(p) for _, _, p in rows)
+    fig, axes = plt.subplots(len(rows), ncols, figsize=(3.2 * ncols, 3.4 * len(rows)), squeeze=False)
+    for r, (dump, data, panels) in enumerate(rows):
+        ring, lamella = read_bonds(data)
+        frames = dict(read_frames(dump, {s for _, s in panels}))
+        for c, (label, step) in enumerate(panels):
+            title = f"{labels[r]}, {label}" if labels[r] else label
+            longest, ncells = draw(axes[r][c], frames[step], ring, lamella, args.fluid_every, title)
+            print(f"{title}: step {step}, {ncells} cells, {len(lamella)} lamella links, longest "
+                  f"{longest:.3f} (distance units)")
+        # one frame of reference per row: its first panel's extent
+        x0, x1 = axes[r][0].get_xlim()
+        y0, y1 = axes[r][0].get_ylim()
+        for c in range(ncols):
+            if c >= len(panels):
+                axes[r][c].axis("off")
+                continue
+            axes[r][c].set_xlim(x0, x1)
+            axes[r][c].set_ylim(y0, y1)
     if args.title:
         fig.suptitle(args.title, fontsize=10)
     fig.tight_layout()
-    fig.savefig(args.out, dpi=130)
+    fig.savefig(args.out, dpi=args.dpi)
     print(f"render_stages: wrote {args.out}")
 
 
