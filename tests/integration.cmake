@@ -2,7 +2,7 @@
 # with their committed rows, the Python example, the Ovito file pair, the plugin, current LAMMPS
 # releases and the documentation build. Labels:
 #   examples  the drying examples (2021 build) against their committed CSVs, the Python example,
-#             the Ovito files read back by MDAnalysis
+#             the Ovito files read back by MDAnalysis, the calibrated result (also label slow)
 #   plugin    the package as a LAMMPS plugin loaded into a LAMMPS without it (builds that LAMMPS)
 #   compat    also: full builds against Debian's current lammps sources and their rows (these
 #             carry the label compat_build as well: long on a machine without a warm ccache)
@@ -39,6 +39,14 @@ foreach(ex ${PLANTCELL_DRYING_EXAMPLES})
 endforeach()
 plantcell_add_test(examples:ovito_files ${PLANTCELL_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/check_ovito_files.py ${_folders})
 set_tests_properties(examples:ovito_files PROPERTIES LABELS examples FIXTURES_REQUIRED drying_rows_2021)
+
+# the headline result, pinned: the full schedules of the fixture's seven-cell and unit-cell
+# examples converge, the seven cells are within 5 % of the seed's Table 2, the unit cell within
+# 2 % (A, P, R) and 10 kPa (turgor) of our seven cells at every stage (tests/check_calibration.py)
+plantcell_add_test(examples:calibrated_drying ${PLANTCELL_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/check_calibration.py
+                   ${PLANTCELL_ROWS_2021})
+set_tests_properties(examples:calibrated_drying PROPERTIES LABELS "examples;slow"
+                     FIXTURES_REQUIRED drying_rows_2021)
 
 # Python: examples/python/drying.py through Debian's python3-lammps and our liblammps
 plantcell_add_test(examples:python_drying ${PLANTCELL_PYTHON3} ${_examples} python

@@ -9,6 +9,8 @@
 
 #include "plantcell_stage_report.h"
 
+#include <algorithm>
+
 #include "fmt/format.h"
 
 namespace PlantCell {
@@ -52,14 +54,25 @@ void StageReport::write(const double *row)
 std::string StageReport::progress(const Row &row, int nstages) const
 {
   using C = StageCol;
+  // wall time of the stages finished so far (this row included if it was added); what is left
+  // is estimated from their mean, stage for stage
+  double elapsed = 0.0;
+  int finished = 0;
+  for (int s = 0; s < count(); s++) elapsed += value(s, C::WALL_TIME), finished++;
+  if (finished == 0 || value(finished - 1, C::STAGE) != row[C::STAGE])
+    elapsed += row[C::WALL_TIME], finished++;
+  const int left = std::max(0, nstages - (int) row[C::STAGE]);
   return fmt::format("Drying stage {}/{} x = {}: {} after {} steps ({:.3g} s): A/A0 {:.5f} D/D0 "
                      "{:.5f} P/P0 {:.5f} R/R0 {:.5f} turgor {:.4g} consistency {:.4g} leaks {} "
-                     "dmin/spacing {:.3f}\n",
+                     "dmin/spacing {:.3f} A_t/A_t0 {:.5f} porosity {:.4f} broken {}; elapsed "
+                     "{:.0f} s, about {:.0f} s to go\n",
                      row[C::STAGE], nstages, row[C::MOISTURE],
                      row[C::CONVERGED] != 0.0 ? "converged" : "step cap", row[C::STEPS],
                      row[C::WALL_TIME], row[C::AREA_RATIO], row[C::DIAMETER_RATIO],
                      row[C::PERIMETER_RATIO], row[C::ROUNDNESS_RATIO], row[C::TURGOR],
-                     row[C::CONSISTENCY], row[C::LEAKS], row[C::MIN_DISTANCE]);
+                     row[C::CONSISTENCY], row[C::LEAKS], row[C::MIN_DISTANCE],
+                     row[C::TISSUE_AREA_RATIO], row[C::POROSITY], row[C::BROKEN], elapsed,
+                     left * elapsed / finished);
 }
 
 void StageReport::pack(std::vector<double> &buf) const
