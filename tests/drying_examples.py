@@ -96,11 +96,12 @@ def stem(example):
     return os.path.basename(example).replace("in.", "", 1)
 
 
-def run_example(lmp, example, out, plugin=None, variables=()):
-    """Run one example in a fresh folder; return (path of the CSV it wrote, wall time in s)."""
+def example_folder(example, top):
+    """(the example's path, a fresh folder to run it in): TOP/examples/<its folder>/, with the
+    repository's other examples/ folders and top-level folders linked beside it, so that the
+    example's relative paths (../common, ../../potentials) resolve."""
     src = example_path(example)
     folder = os.path.basename(os.path.dirname(src))
-    top = os.path.join(out, stem(src))
     shutil.rmtree(top, ignore_errors=True)
     cwd = os.path.join(top, "examples", folder)
     os.makedirs(cwd)
@@ -110,6 +111,12 @@ def run_example(lmp, example, out, plugin=None, variables=()):
     for entry in os.listdir(os.path.join(REPO, "examples")):
         if entry != folder:
             os.symlink(os.path.join(REPO, "examples", entry), os.path.join(top, "examples", entry))
+    return src, cwd
+
+
+def run_example(lmp, example, out, plugin=None, variables=()):
+    """Run one example in a fresh folder; return (path of the CSV it wrote, wall time in s)."""
+    src, cwd = example_folder(example, os.path.join(out, stem(example_path(example))))
     # a relative lmp path is taken from the caller's folder, not the run folder
     lmp = [os.path.abspath(w) if os.sep in w and os.path.exists(w) else w for w in lmp]
     cmd = lmp + ["-log", "log.lammps", "-screen", "none"]

@@ -2,7 +2,8 @@
 # with their committed rows, the Python example, the Ovito file pair, the plugin, current LAMMPS
 # releases and the documentation build. Labels:
 #   examples  the drying examples (2021 build) against their committed CSVs, the Python example,
-#             the Ovito files read back by MDAnalysis, the calibrated result (also label slow)
+#             the Ovito files read back by MDAnalysis, the calibrated result (also label slow),
+#             a killed and resumed checkpointed job (1 and 2 ranks)
 #   plugin    the package as a LAMMPS plugin loaded into a LAMMPS without it (builds that LAMMPS)
 #   compat    also: full builds against Debian's current lammps sources and their rows (these
 #             carry the label compat_build as well: long on a machine without a warm ccache)
@@ -47,6 +48,17 @@ plantcell_add_test(examples:calibrated_drying ${PLANTCELL_PYTHON3} ${CMAKE_SOURC
                    ${PLANTCELL_ROWS_2021})
 set_tests_properties(examples:calibrated_drying PROPERTIES LABELS "examples;slow"
                      FIXTURES_REQUIRED drying_rows_2021)
+
+# checkpoints and resume: a checkpointed seven-cell job (short stages) killed with SIGKILL inside
+# its third stage and resumed by tools/resume_drying.sh gives the uninterrupted job's rows to
+# 1e-6, on 1 and on 2 ranks (the 2-rank job also guards the occasional neighbor lists across
+# runs that start where the previous one ended: tests/check_resume.py)
+foreach(np 1 2)
+  plantcell_add_test(examples:resume_np${np} ${PLANTCELL_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/check_resume.py
+                     --lmp $<TARGET_FILE:lmp> --out ${_run}/resume_np${np} --np ${np})
+  set_tests_properties(examples:resume_np${np} PROPERTIES LABELS examples PROCESSORS ${np}
+                       SKIP_RETURN_CODE 77)
+endforeach()
 
 # Python: examples/python/drying.py through Debian's python3-lammps and our liblammps
 plantcell_add_test(examples:python_drying ${PLANTCELL_PYTHON3} ${_examples} python

@@ -405,7 +405,7 @@ void ComputePlantCellCell::count_neighbors_and_leaks()
   const tagint *tag = atom->tag, *molecule = atom->molecule;
   double **x = atom->x;
   const imageint *image = atom->image;
-  neighbor->build_one(list);
+  PlantCellCompat::build_occasional(neighbor, list);
   const double support_sq = KERNEL_SUPPORT * KERNEL_SUPPORT * h * h;
   const double list_cutoff_sq =
       (KERNEL_SUPPORT * h + neighbor->skin) * (KERNEL_SUPPORT * h + neighbor->skin);

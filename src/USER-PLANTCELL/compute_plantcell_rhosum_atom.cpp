@@ -141,7 +141,7 @@ void ComputePlantCellRhosumAtom::compute_peratom()
     memory->create(rhosum, nmax, "plantcell/rhosum/atom:rhosum");
     vector_atom = rhosum;
   }
-  neighbor->build_one(list);
+  PlantCellCompat::build_occasional(neighbor, list);
   with_kernel(kernel, h, domain->dimension, [this](const auto &k) {
     sum_density(k);
   });

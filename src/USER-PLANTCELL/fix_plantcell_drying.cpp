@@ -201,6 +201,11 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
       rate_variable = name.substr(2);
     } else if (key == "file") {
       file = value("file");
+    } else if (key == "stage_pause") {
+      const std::string flag = value("stage_pause");
+      if (flag != "yes" && flag != "no")
+        error->all(FLERR, "Fix plantcell/drying: stage_pause '{}' must be yes or no", flag);
+      stage_pause = flag == "yes";
     } else
       error->all(FLERR, "Fix plantcell/drying: unknown keyword '{}'", key);
     iarg += 2;
@@ -217,6 +222,8 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
   control =
       StageControl(set.schedule, set.ramp, set.max_steps, set.ke_tol, set.area_tol, set.force_tol);
 
+  scalar_flag = 1;    // stages not yet finished (0: the schedule is done)
+  extscalar = 0;
   vector_flag = 1;
   size_vector = StageCol::COUNT;
   array_flag = 1;
@@ -644,13 +651,14 @@ void FixPlantCellDrying::finish_stage(bool converged)
   control.next_stage();
   stage_start = update->ntimestep;
   stage_wall_start = MPI_Wtime();
-  if (!control.done()) {
-    ramp_on();
-  } else {
+  if (!control.done()) ramp_on();
+  if (control.done() || stage_pause) {
     // end the run as fix halt does; post_run() restores the user's time limit
     timer->force_timeout();
     stopped_run = true;
-    if (comm->me == 0) utils::logmesg(lmp, "Fix plantcell/drying: schedule done, run ends\n");
+    if (comm->me == 0)
+      utils::logmesg(lmp, control.done() ? "Fix plantcell/drying: schedule done, run ends\n"
+                                         : "Fix plantcell/drying: stage_pause: run ends\n");
   }
 }
 
@@ -893,7 +901,7 @@ void FixPlantCellDrying::set_thickness(double t)
 
 void FixPlantCellDrying::summation_densities(std::vector<double> &out)
 {
-  neighbor->build_one(list);
+  PlantCellCompat::build_occasional(neighbor, list);
   out.assign(atom->nlocal, 0.0);
   const double *const *x = atom->x;
   const int *type = atom->type;
@@ -974,7 +982,7 @@ double FixPlantCellDrying::kinetic_energy()
 
 double FixPlantCellDrying::min_pair_distance()
 {
-  neighbor->build_one(list);
+  PlantCellCompat::build_occasional(neighbor, list);
   const double *const *x = atom->x;
   const int *mask = atom->mask;
   const tagint *mol = atom->molecule;
@@ -1019,6 +1027,13 @@ double FixPlantCellDrying::neighbor_tension()
     }
   }
   return nvalid ? sum / nvalid : 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixPlantCellDrying::compute_scalar()
+{
+  return (double) control.schedule().size() - report.count();
 }
 
 /* ---------------------------------------------------------------------- */

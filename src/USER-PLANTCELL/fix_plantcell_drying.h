@@ -42,6 +42,7 @@ class FixPlantCellDrying : public Fix {
   void post_force(int) override;
   void end_of_step() override;
   void post_run() override;
+  double compute_scalar() override;
   double compute_vector(int) override;
   double compute_array(int, int) override;
   void write_restart(FILE *) override;
@@ -58,6 +59,7 @@ class FixPlantCellDrying : public Fix {
   int virial_correction;                // 1: the pair's per-cell gradient normalisation
   bool virial_given;                    // given as a keyword, else on with wall rings (init)
   std::string rate_variable;            // atom-style variable of the per-cell rates ("": none)
+  bool stage_pause = false;             // end the run at every stage end (checkpoints)
 
   // state (restart)
   PlantCell::StageControl control;

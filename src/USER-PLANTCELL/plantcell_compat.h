@@ -101,6 +101,18 @@ inline void request_list(LAMMPS_NS::Neighbor *neighbor, Style *style, int instan
 #endif
 }
 
+// build an occasional neighbor list, or keep it when it is current. Neighbor::build_one(list)
+// keeps a list built at or after the last reneighboring step; but a run that starts on the step
+// the list was last built (a new run after one that ended there) re-neighbors at that same step,
+// migrating and sorting atoms, and the kept list then indexes atoms that have moved or left (seen
+// as writes past nlocal on 2 ranks with runs ending mid-stage). With preflag 1 (as fix bond/create
+// uses it) a list built on the reneighboring step itself is rebuilt; the cost is at most one
+// extra build on such a step. Same call in every version.
+inline void build_occasional(LAMMPS_NS::Neighbor *neighbor, LAMMPS_NS::NeighList *list)
+{
+  neighbor->build_one(list, 1);
+}
+
 // minimum-image convention on a displacement
 inline void minimum_image(LAMMPS_NS::Domain *domain, double &dx, double &dy, double &dz)
 {
