@@ -752,7 +752,13 @@ void FixPlantCellDrying::set_layout()
     diameters.push_back(ref_cells[5 * c + 4]);
     areas.push_back(ref_cells[5 * c]);
   }
-  layout = tissue_layout(centroids, diameters);
+  // a tissue periodic in x or y has no free outline (its cells' neighbours across the box edge
+  // are not found by distance): no bulk area of its own and no porosity, as the columns define
+  if (domain->xperiodic || domain->yperiodic) {
+    layout = TissueLayout();
+    layout.inner.assign(centroids.size(), 1);
+  } else
+    layout = tissue_layout(centroids, diameters);
   ref_tissue_area = tissue_measure(layout, centroids, areas).outline_area;
 }
 

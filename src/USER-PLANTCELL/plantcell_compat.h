@@ -11,6 +11,7 @@
    src/version.h (LAMMPS itself has no numeric version macro). Cut-offs:
      20220324  neighbor->add_request(), comm->forward_comm(this)/reverse_comm(this)
      20250612  domain->minimum_image(FLERR, ...)
+   and one overload chosen by what the headers declare: Neighbor::build_one's preflag argument.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PLANTCELL_COMPAT_H
@@ -101,16 +102,28 @@ inline void request_list(LAMMPS_NS::Neighbor *neighbor, Style *style, int instan
 #endif
 }
 
-// build an occasional neighbor list, or keep it when it is current. Neighbor::build_one(list)
-// keeps a list built at or after the last reneighboring step; but a run that starts on the step
-// the list was last built (a new run after one that ended there) re-neighbors at that same step,
-// migrating and sorting atoms, and the kept list then indexes atoms that have moved or left (seen
-// as writes past nlocal on 2 ranks with runs ending mid-stage). With preflag 1 (as fix bond/create
-// uses it) a list built on the reneighboring step itself is rebuilt; the cost is at most one
-// extra build on such a step. Same call in every version.
-inline void build_occasional(LAMMPS_NS::Neighbor *neighbor, LAMMPS_NS::NeighList *list)
+// build an occasional neighbor list, or keep it when it is current. In LAMMPS 29 Sep 2021,
+// Neighbor::build_one(list) keeps a list built at or after the last reneighboring step; but a run
+// that starts on the step the list was last built (a new run after one that ended there)
+// re-neighbors at that same step, migrating and sorting atoms, and the kept list then indexes
+// atoms that have moved or left (seen as writes past nlocal on 2 ranks with runs ending
+// mid-stage). There, preflag 1 (as fix bond/create uses it) rebuilds a list built on the
+// reneighboring step itself, at the cost of at most one extra build on such a step. Later
+// releases reset every occasional list at each re-neighboring and dropped the preflag argument:
+// the overloads below pick the call the headers offer (no version cut-off is known for it).
+template <class N>
+inline auto build_one_current(N *neighbor, LAMMPS_NS::NeighList *list, int)
+    -> decltype(neighbor->build_one(list, 1), void())
 {
   neighbor->build_one(list, 1);
+}
+template <class N> inline void build_one_current(N *neighbor, LAMMPS_NS::NeighList *list, long)
+{
+  neighbor->build_one(list);
+}
+inline void build_occasional(LAMMPS_NS::Neighbor *neighbor, LAMMPS_NS::NeighList *list)
+{
+  build_one_current(neighbor, list, 0);
 }
 
 // minimum-image convention on a displacement
