@@ -122,7 +122,7 @@ def main():
     out = a.reuse or a.out
     if not a.reuse:
         for kind in TISSUES:
-            run(kind, os.path.join(out, kind), a.lmp, a.np)
+            run(kind, os.path.join(out, kind), os.path.abspath(a.lmp), a.np)
     plot(out, table(out))
 
 
