@@ -752,9 +752,11 @@ void FixPlantCellDrying::set_layout()
     diameters.push_back(ref_cells[5 * c + 4]);
     areas.push_back(ref_cells[5 * c]);
   }
-  // a tissue periodic in x or y has no free outline (its cells' neighbours across the box edge
-  // are not found by distance): no bulk area of its own and no porosity, as the columns define
-  if (domain->xperiodic || domain->yperiodic) {
+  // a periodic tissue has no free outline: no bulk area of its own and no porosity, as the
+  // columns define (a free patch in a larger periodic box keeps its outline)
+  const bool periodic[2] = {domain->xperiodic != 0, domain->yperiodic != 0};
+  const bool spans_box = spans_periodic_box(centroids, diameters, periodic, domain->prd);
+  if (spans_box) {
     layout = TissueLayout();
     layout.inner.assign(centroids.size(), 1);
   } else

@@ -38,12 +38,26 @@
 namespace PlantCell {
 
 constexpr double NEIGHBOUR_REACH = 1.25;
+// an outline enclosing less than this share of a mean cell's area is degenerate (cells in a line)
+constexpr double DEGENERATE_OUTLINE = 0.1;
 
 struct TissueLayout {
   std::vector<int> outline;    // boundary cells in counter-clockwise order
   std::vector<char> inner;     // per cell: 1 inner, 0 boundary
   bool has_outline() const { return outline.size() >= 3; }
 };
+
+// signed area (counter-clockwise positive) of the polygon through the points of the indices
+inline double polygon_area(const std::vector<int> &corners, const std::vector<Vec2> &points)
+{
+  double area = 0.0;
+  const int n = (int) corners.size();
+  for (int k = 0; k < n; k++) {
+    const Vec2 &p = points[corners[k]], &q = points[corners[(k + 1) % n]];
+    area += 0.5 * (p.x * q.y - q.x * p.y);
+  }
+  return area;
+}
 
 inline TissueLayout tissue_layout(const std::vector<Vec2> &centroids,
                                   const std::vector<double> &diameters)
@@ -73,8 +87,36 @@ inline TissueLayout tissue_layout(const std::vector<Vec2> &centroids,
   std::stable_sort(layout.outline.begin(), layout.outline.end(), [&](int a, int b) {
     return angle(a) < angle(b);
   });
+  // cells in one line (a row of three) give an outline that encloses no area: none, then
+  double mean_diameter = 0.0;
+  for (double d : diameters) mean_diameter += d / n;
+  if (layout.has_outline() &&
+      !(polygon_area(layout.outline, centroids) > DEGENERATE_OUTLINE * 0.25 * M_PI * mean_diameter * mean_diameter))
+    layout.outline.clear();
   if (!layout.has_outline()) std::fill(layout.inner.begin(), layout.inner.end(), 1);
   return layout;
+}
+
+// whether the cells span a periodic box in x or y (a periodic tissue, whose neighbours across
+// the box edge the layout's distance test does not see): their centroids, widened by the
+// layout's neighbour reach, cover a whole periodic length. A free patch in a larger periodic box
+// does not.
+inline bool spans_periodic_box(const std::vector<Vec2> &centroids,
+                               const std::vector<double> &diameters, const bool periodic[2],
+                               const double length[2])
+{
+  if (centroids.empty()) return false;
+  const double reach = NEIGHBOUR_REACH * *std::max_element(diameters.begin(), diameters.end());
+  for (int d = 0; d < 2; d++) {
+    if (!periodic[d]) continue;
+    double lo = 1e300, hi = -1e300;
+    for (const Vec2 &p : centroids) {
+      const double v = d ? p.y : p.x;
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    if (hi - lo + reach >= length[d]) return true;
+  }
+  return false;
 }
 
 struct TissueMeasure {
@@ -88,11 +130,8 @@ inline TissueMeasure tissue_measure(const TissueLayout &layout, const std::vecto
 {
   TissueMeasure m;
   if (!layout.has_outline()) return m;
+  m.outline_area = polygon_area(layout.outline, centroids);
   const int nb = (int) layout.outline.size();
-  for (int k = 0; k < nb; k++) {
-    const Vec2 &p = centroids[layout.outline[k]], &q = centroids[layout.outline[(k + 1) % nb]];
-    m.outline_area += 0.5 * (p.x * q.y - q.x * p.y);
-  }
   for (size_t c = 0; c < areas.size(); c++)
     if (layout.inner[c]) m.cell_area += areas[c];
   for (int k = 0; k < nb; k++) {

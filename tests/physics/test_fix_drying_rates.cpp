@@ -1,8 +1,8 @@
 // fix plantcell/drying with per-cell rates (cell_rate) on three cells in a row (rates 0.8, 1.0,
 // 1.2): every cell's fluid mass follows the mass law of its own moisture x_c = 1 - r (1 - x), the
 // wall factors of each cell follow x_c, the faster cell shrinks more; rate 1 everywhere is the
-// schedule bit for bit; a restart continues the rates identically; bad input. The row of cells is
-// a periodic tissue (tissue 3 1): its tissue columns are those of a scene without an outline.
+// schedule bit for bit; a restart continues the rates identically; bad input. Cells in a line have
+// no tissue outline: their tissue columns are those of a scene without one.
 #include "drying_deck.h"
 #include "plantcell_drying.h"
 #include "plantcell_model.h"
@@ -90,8 +90,8 @@ TEST_F(FixDryingRates, EachCellFollowsTheMassLawOfItsOwnMoisture)
                                                 SOLIDS);
     EXPECT_NEAR(r[s][MASS], law / total_m0, 1e-13) << "stage " << s + 1;
     EXPECT_EQ(r[s][LEAKS], 0.0);
-    // a periodic tissue has no outline: the bulk area is the cells' mean, no porosity (before,
-    // the outline through centroids unwrapped across the box gave A_t/A_t0 of order -1e15)
+    // cells in a line have no outline: the bulk area is the cells' mean, no porosity (before,
+    // the outline through three collinear centroids gave A_t/A_t0 of -1.3 and porosity -5e15)
     EXPECT_EQ(r[s][TISSUE_AREA], r[s][AREA]) << "stage " << s + 1;
     EXPECT_EQ(r[s][POROSITY], 0.0) << "stage " << s + 1;
   }

@@ -141,3 +141,42 @@ TEST(Tissue, SpreadOfASample)
   EXPECT_DOUBLE_EQ(s.min, 1.0);
   EXPECT_DOUBLE_EQ(s.max, 4.0);
 }
+
+TEST(Tissue, PeriodicTissueSpansItsBoxAFreeClusterDoesNot)
+{
+  const double pitch = 168.85, D = 163.5;
+  // a periodic 6 x 4 packing fills its box: in x the centroids reach 5.5 pitches, plus the
+  // neighbour reach 1.25 D: over the period of 6 pitches
+  std::vector<Vec2> packing;
+  for (int c = 0; c < 24; c++) packing.push_back(hex_packing_centre(c, 6, pitch));
+  const Vec2 period = hex_packing_period(6, 4, pitch);
+  const std::vector<double> d24(24, D);
+  const bool both[2] = {true, true}, none[2] = {false, false};
+  const double box[2] = {period.x, period.y};
+  EXPECT_TRUE(spans_periodic_box(packing, d24, both, box));
+  EXPECT_FALSE(spans_periodic_box(packing, d24, none, box));
+  // the seven cells (3 pitches wide) in a periodic box of 4 pitches keep their outline; in one
+  // of 3 pitches (the cells would touch their images) they span it
+  std::vector<Vec2> cluster;
+  for (int c = 0; c < 7; c++) cluster.push_back(cluster_centre(c, pitch));
+  const std::vector<double> d7(7, D);
+  const double wide[2] = {4 * pitch, 4 * pitch}, tight[2] = {3 * pitch, 3 * pitch};
+  EXPECT_FALSE(spans_periodic_box(cluster, d7, both, wide));
+  EXPECT_TRUE(spans_periodic_box(cluster, d7, both, tight));
+  EXPECT_FALSE(spans_periodic_box({}, {}, both, wide));
+}
+
+TEST(Tissue, CellsInALineHaveNoOutline)
+{
+  // three cells in a row: every cell is a boundary cell, but their outline encloses no area
+  const double pitch = 168.85, D = 163.5;
+  const std::vector<Vec2> row = {{0.0, 0.0}, {pitch, 1e-9}, {2 * pitch, 0.0}};
+  const std::vector<double> diameters(3, D), areas(3, 0.25 * M_PI * D * D);
+  const TissueLayout layout = tissue_layout(row, diameters);
+  EXPECT_FALSE(layout.has_outline());
+  for (int c = 0; c < 3; c++) EXPECT_EQ(layout.inner[c], 1);
+  EXPECT_EQ(tissue_measure(layout, row, areas).outline_area, 0.0);
+  // a triangle of three touching cells keeps its outline
+  const std::vector<Vec2> triangle = {{0.0, 0.0}, {pitch, 0.0}, {0.5 * pitch, 0.866 * pitch}};
+  EXPECT_TRUE(tissue_layout(triangle, diameters).has_outline());
+}
