@@ -119,6 +119,12 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     if (iarg + 2 > narg) error->all(FLERR, "Fix plantcell/drying: missing value of {}", what);
     return arg[iarg + 1];
   };
+  auto yes_no = [&](const char *what) {
+    const std::string flag = value(what);
+    if (flag != "yes" && flag != "no")
+      error->all(FLERR, "Fix plantcell/drying: {} '{}' must be yes or no", what, flag);
+    return flag == "yes";
+  };
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (key == "schedule") {
@@ -183,14 +189,8 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
       set.ramp = utils::inumeric(FLERR, value("ramp"), false, lmp);
       if (set.ramp <= 0) error->all(FLERR, "Fix plantcell/drying: ramp {} must be > 0", set.ramp);
     } else if (key == "virial_correction") {
-      const std::string flag = value("virial_correction");
       virial_given = true;
-      if (flag == "yes")
-        virial_correction = 1;
-      else if (flag == "no")
-        virial_correction = 0;
-      else
-        error->all(FLERR, "Fix plantcell/drying: virial_correction '{}' must be yes or no", flag);
+      virial_correction = yes_no("virial_correction") ? 1 : 0;
     } else if (key == "cell_rate") {
       const std::string name = value("cell_rate");
       if (name.rfind("v_", 0) != 0 || name.size() < 3)
@@ -202,10 +202,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "file") {
       file = value("file");
     } else if (key == "stage_pause") {
-      const std::string flag = value("stage_pause");
-      if (flag != "yes" && flag != "no")
-        error->all(FLERR, "Fix plantcell/drying: stage_pause '{}' must be yes or no", flag);
-      stage_pause = flag == "yes";
+      stage_pause = yes_no("stage_pause");
     } else
       error->all(FLERR, "Fix plantcell/drying: unknown keyword '{}'", key);
     iarg += 2;
@@ -752,15 +749,11 @@ void FixPlantCellDrying::set_layout()
     diameters.push_back(ref_cells[5 * c + 4]);
     areas.push_back(ref_cells[5 * c]);
   }
-  // a periodic tissue has no free outline: no bulk area of its own and no porosity, as the
-  // columns define (a free patch in a larger periodic box keeps its outline)
-  const bool periodic[2] = {domain->xperiodic != 0, domain->yperiodic != 0};
-  const bool spans_box = spans_periodic_box(centroids, diameters, periodic, domain->prd);
-  if (spans_box) {
-    layout = TissueLayout();
-    layout.inner.assign(centroids.size(), 1);
-  } else
-    layout = tissue_layout(centroids, diameters);
+  // a periodic tissue has no free outline (a free patch in a larger periodic box keeps its own)
+  PeriodicBox box;
+  box.periodic[0] = domain->xperiodic != 0, box.periodic[1] = domain->yperiodic != 0;
+  box.length[0] = domain->xprd, box.length[1] = domain->yprd;
+  layout = tissue_layout(centroids, diameters, box);
   ref_tissue_area = tissue_measure(layout, centroids, areas).outline_area;
 }
 

@@ -59,13 +59,48 @@ inline double polygon_area(const std::vector<int> &corners, const std::vector<Ve
   return area;
 }
 
+// the periodicity of the box in x and y, and its lengths there
+struct PeriodicBox {
+  bool periodic[2] = {false, false};
+  double length[2] = {0.0, 0.0};
+};
+
+// whether the cells span a periodic box in x or y (a periodic tissue, whose neighbours across
+// the box edge the layout's distance test does not see): their centroids, widened by the
+// layout's neighbour reach, cover a whole periodic length. A free patch in a larger periodic box
+// does not.
+inline bool spans_periodic_box(const std::vector<Vec2> &centroids,
+                               const std::vector<double> &diameters, const PeriodicBox &box)
+{
+  if (centroids.empty()) return false;
+  const double reach = NEIGHBOUR_REACH * *std::max_element(diameters.begin(), diameters.end());
+  for (int d = 0; d < 2; d++) {
+    if (!box.periodic[d]) continue;
+    double lo = 1e300, hi = -1e300;
+    for (const Vec2 &p : centroids) {
+      const double v = d ? p.y : p.x;
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    if (hi - lo + reach >= box.length[d]) return true;
+  }
+  return false;
+}
+
+// the layout of the cells: boundary cells (fewer than six neighbours) in the outline, the others
+// inner; no outline (every cell inner) for fewer than three boundary cells, cells in a line, or
+// a tissue that spans its periodic box
 inline TissueLayout tissue_layout(const std::vector<Vec2> &centroids,
-                                  const std::vector<double> &diameters)
+                                  const std::vector<double> &diameters,
+                                  const PeriodicBox &box = PeriodicBox())
 {
   const int n = (int) centroids.size();
   TissueLayout layout;
   layout.inner.assign(n, 0);
   if (n == 0) return layout;
+  if (spans_periodic_box(centroids, diameters, box)) {
+    layout.inner.assign(n, 1);
+    return layout;
+  }
   const double largest = *std::max_element(diameters.begin(), diameters.end());
   std::vector<int> neighbours(n, 0);
   for (const CellNeighbours &p :
@@ -90,33 +125,12 @@ inline TissueLayout tissue_layout(const std::vector<Vec2> &centroids,
   // cells in one line (a row of three) give an outline that encloses no area: none, then
   double mean_diameter = 0.0;
   for (double d : diameters) mean_diameter += d / n;
+  const double mean_cell_area = 0.25 * M_PI * mean_diameter * mean_diameter;
   if (layout.has_outline() &&
-      !(polygon_area(layout.outline, centroids) > DEGENERATE_OUTLINE * 0.25 * M_PI * mean_diameter * mean_diameter))
+      !(polygon_area(layout.outline, centroids) > DEGENERATE_OUTLINE * mean_cell_area))
     layout.outline.clear();
   if (!layout.has_outline()) std::fill(layout.inner.begin(), layout.inner.end(), 1);
   return layout;
-}
-
-// whether the cells span a periodic box in x or y (a periodic tissue, whose neighbours across
-// the box edge the layout's distance test does not see): their centroids, widened by the
-// layout's neighbour reach, cover a whole periodic length. A free patch in a larger periodic box
-// does not.
-inline bool spans_periodic_box(const std::vector<Vec2> &centroids,
-                               const std::vector<double> &diameters, const bool periodic[2],
-                               const double length[2])
-{
-  if (centroids.empty()) return false;
-  const double reach = NEIGHBOUR_REACH * *std::max_element(diameters.begin(), diameters.end());
-  for (int d = 0; d < 2; d++) {
-    if (!periodic[d]) continue;
-    double lo = 1e300, hi = -1e300;
-    for (const Vec2 &p : centroids) {
-      const double v = d ? p.y : p.x;
-      lo = std::min(lo, v), hi = std::max(hi, v);
-    }
-    if (hi - lo + reach >= length[d]) return true;
-  }
-  return false;
 }
 
 struct TissueMeasure {

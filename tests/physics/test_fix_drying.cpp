@@ -300,6 +300,9 @@ TEST_F(FixDrying, BadInput)
   EXPECT_THAT(error_of(fix("cell cell ambient 5")), HasSubstr("unknown keyword 'ambient'"));
   EXPECT_THAT(error_of(fix("cell cell virial_correction maybe")),
               HasSubstr("virial_correction 'maybe' must be yes or no"));
+  EXPECT_THAT(error_of(fix("cell cell stage_pause 1")),
+              HasSubstr("Fix plantcell/drying: stage_pause '1' must be yes or no"));
+  EXPECT_THAT(error_of(fix("cell cell stage_pause")), HasSubstr("missing value of stage_pause"));
   EXPECT_THAT(error_of(fix("cell cell colour red")), HasSubstr("unknown keyword 'colour'"));
   EXPECT_THAT(error_of(fix("cell nope") + "run 0"), HasSubstr("compute nope does not exist"));
   EXPECT_THAT(error_of("compute ke all ke\n" + fix("cell ke") + "run 0"),

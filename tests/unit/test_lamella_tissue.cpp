@@ -151,19 +151,27 @@ TEST(Tissue, PeriodicTissueSpansItsBoxAFreeClusterDoesNot)
   for (int c = 0; c < 24; c++) packing.push_back(hex_packing_centre(c, 6, pitch));
   const Vec2 period = hex_packing_period(6, 4, pitch);
   const std::vector<double> d24(24, D);
-  const bool both[2] = {true, true}, none[2] = {false, false};
-  const double box[2] = {period.x, period.y};
-  EXPECT_TRUE(spans_periodic_box(packing, d24, both, box));
-  EXPECT_FALSE(spans_periodic_box(packing, d24, none, box));
+  auto box_of = [](bool periodic, double lx, double ly) {
+    PeriodicBox box;
+    box.periodic[0] = box.periodic[1] = periodic;
+    box.length[0] = lx, box.length[1] = ly;
+    return box;
+  };
+  EXPECT_TRUE(spans_periodic_box(packing, d24, box_of(true, period.x, period.y)));
+  EXPECT_FALSE(spans_periodic_box(packing, d24, box_of(false, period.x, period.y)));
+  // the layout of a periodic tissue has no outline, every cell inner
+  const TissueLayout periodic_layout = tissue_layout(packing, d24, box_of(true, period.x, period.y));
+  EXPECT_FALSE(periodic_layout.has_outline());
+  for (int c = 0; c < 24; c++) EXPECT_EQ(periodic_layout.inner[c], 1);
   // the seven cells (3 pitches wide) in a periodic box of 4 pitches keep their outline; in one
   // of 3 pitches (the cells would touch their images) they span it
   std::vector<Vec2> cluster;
   for (int c = 0; c < 7; c++) cluster.push_back(cluster_centre(c, pitch));
   const std::vector<double> d7(7, D);
-  const double wide[2] = {4 * pitch, 4 * pitch}, tight[2] = {3 * pitch, 3 * pitch};
-  EXPECT_FALSE(spans_periodic_box(cluster, d7, both, wide));
-  EXPECT_TRUE(spans_periodic_box(cluster, d7, both, tight));
-  EXPECT_FALSE(spans_periodic_box({}, {}, both, wide));
+  EXPECT_FALSE(spans_periodic_box(cluster, d7, box_of(true, 4 * pitch, 4 * pitch)));
+  EXPECT_TRUE(tissue_layout(cluster, d7, box_of(true, 4 * pitch, 4 * pitch)).has_outline());
+  EXPECT_TRUE(spans_periodic_box(cluster, d7, box_of(true, 3 * pitch, 3 * pitch)));
+  EXPECT_FALSE(spans_periodic_box({}, {}, box_of(true, 4 * pitch, 4 * pitch)));
 }
 
 TEST(Tissue, CellsInALineHaveNoOutline)
