@@ -66,14 +66,32 @@ struct PeriodicBox {
 };
 
 // whether the cells span a periodic box in x or y (a periodic tissue, whose neighbours across
-// the box edge the layout's distance test does not see): their centroids, widened by the
-// layout's neighbour reach, cover a whole periodic length. A free patch in a larger periodic box
-// does not.
+// the box edge the layout's distance test does not see): the gap their centroids leave across a
+// periodic length, L - (largest - smallest centroid coordinate), is no wider than the patch's
+// own neighbour spacing (the largest distance from a cell to its nearest neighbour) times
+// IMAGE_TOLERANCE, i.e. the first cells sit next to the last ones' images as to a neighbour. A
+// free patch in a larger periodic box, even a tight one (the unit-cell tissue: a gap of 500 um
+// across the box against a 438 um pitch), does not. A single cell compares the gap with
+// NEIGHBOUR_REACH x its diameter.
+constexpr double IMAGE_TOLERANCE = 1.05;
+
 inline bool spans_periodic_box(const std::vector<Vec2> &centroids,
                                const std::vector<double> &diameters, const PeriodicBox &box)
 {
   if (centroids.empty()) return false;
-  const double reach = NEIGHBOUR_REACH * *std::max_element(diameters.begin(), diameters.end());
+  const double largest = *std::max_element(diameters.begin(), diameters.end());
+  const int n = (int) centroids.size();
+  std::vector<double> nearest(n, HUGE_VAL);
+  for (const CellNeighbours &p : neighbour_cells(centroids, NEIGHBOUR_REACH * largest, {0.0, 0.0})) {
+    const double dx = centroids[p.second].x - centroids[p.first].x;
+    const double dy = centroids[p.second].y - centroids[p.first].y;
+    const double d = std::sqrt(dx * dx + dy * dy);
+    nearest[p.first] = std::min(nearest[p.first], d), nearest[p.second] = std::min(nearest[p.second], d);
+  }
+  double spacing = 0.0;
+  for (double d : nearest)
+    if (d < HUGE_VAL) spacing = std::max(spacing, d);
+  const double image_reach = spacing > 0.0 ? IMAGE_TOLERANCE * spacing : NEIGHBOUR_REACH * largest;
   for (int d = 0; d < 2; d++) {
     if (!box.periodic[d]) continue;
     double lo = 1e300, hi = -1e300;
@@ -81,7 +99,7 @@ inline bool spans_periodic_box(const std::vector<Vec2> &centroids,
       const double v = d ? p.y : p.x;
       lo = std::min(lo, v), hi = std::max(hi, v);
     }
-    if (hi - lo + reach >= box.length[d]) return true;
+    if (box.length[d] - (hi - lo) <= image_reach) return true;
   }
   return false;
 }

@@ -172,6 +172,22 @@ TEST(Tissue, PeriodicTissueSpansItsBoxAFreeClusterDoesNot)
   EXPECT_TRUE(tissue_layout(cluster, d7, box_of(true, 4 * pitch, 4 * pitch)).has_outline());
   EXPECT_TRUE(spans_periodic_box(cluster, d7, box_of(true, 3 * pitch, 3 * pitch)));
   EXPECT_FALSE(spans_periodic_box({}, {}, box_of(true, 4 * pitch, 4 * pitch)));
+  // the unit-cell tissue example: 19 unit cells (D = 432.58 um, pitch 437.97 um) in a box of
+  // 2 x (2 pitches + 250 um), 68 um between the walls and their images: a free patch, with its
+  // outline. A rule that reached NEIGHBOUR_REACH x D (541 um) across the 500 um gap took it for a
+  // periodic tissue (porosity 0, every cell inner).
+  const double unit_pitch = 437.97, unit_d = 432.58, unit_box = 2.0 * (2 * unit_pitch + 250.0);
+  std::vector<Vec2> unit_patch;
+  for (int c = 0; c < 19; c++) unit_patch.push_back(cluster_centre(c, unit_pitch));
+  const std::vector<double> d19(19, unit_d);
+  EXPECT_FALSE(spans_periodic_box(unit_patch, d19, box_of(true, unit_box, unit_box)));
+  const TissueLayout unit_layout = tissue_layout(unit_patch, d19, box_of(true, unit_box, unit_box));
+  EXPECT_EQ((int) unit_layout.outline.size(), 12);
+  // the same patch in a box one pitch wider than its centroids' extent touches its images
+  EXPECT_TRUE(spans_periodic_box(unit_patch, d19, box_of(true, 5 * unit_pitch, 5 * unit_pitch)));
+  // a single cell: its diameter decides
+  EXPECT_TRUE(spans_periodic_box({{0.0, 0.0}}, {D}, box_of(true, D, D)));
+  EXPECT_FALSE(spans_periodic_box({{0.0, 0.0}}, {D}, box_of(true, 2 * D, 2 * D)));
 }
 
 TEST(Tissue, CellsInALineHaveNoOutline)
