@@ -403,7 +403,7 @@ void FixPlantCellDrying::setup(int)
   if (stage_start < 0) {
     stage_start = update->ntimestep;
     control.start_stage();
-    ramp_on();
+    begin_stage();
   }
   if (ambient > 0.0) {
     cell->measure_rings();
@@ -560,6 +560,18 @@ void FixPlantCellDrying::post_force(int)
 }
 
 /* ----------------------------------------------------------------------
+   a stage begins: fixed neighborhoods found again where their policy asks for it at every
+   stage (fix plantcell/fn rebuild run), then the stage's first increment
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::begin_stage()
+{
+  for (int ifix = 0; ifix < modify->nfix; ifix++)
+    if (auto fn = dynamic_cast<NeighborProvider *>(modify->fix[ifix])) fn->stage_started();
+  ramp_on();
+}
+
+/* ----------------------------------------------------------------------
    the next increment of x towards the stage's x (StageControl)
 ------------------------------------------------------------------------- */
 
@@ -648,7 +660,7 @@ void FixPlantCellDrying::finish_stage(bool converged)
   control.next_stage();
   stage_start = update->ntimestep;
   stage_wall_start = MPI_Wtime();
-  if (!control.done()) ramp_on();
+  if (!control.done()) begin_stage();
   if (control.done() || stage_pause) {
     // end the run as fix halt does; post_run() restores the user's time limit
     timer->force_timeout();
@@ -843,9 +855,6 @@ void FixPlantCellDrying::apply_stage(double x)
 
   x_applied = x;
   apply_wall_laws();
-  // the neighborhoods change as the cells shrink
-  for (int ifix = 0; ifix < modify->nfix; ifix++)
-    if (auto fn = dynamic_cast<NeighborProvider *>(modify->fix[ifix])) fn->request_rebuild();
 }
 
 /* ----------------------------------------------------------------------

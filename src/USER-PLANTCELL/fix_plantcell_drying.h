@@ -91,6 +91,7 @@ class FixPlantCellDrying : public Fix {
   int comm_stage;                // what pack_forward_comm sends
 
   // stage control
+  void begin_stage();
   void ramp_on();
   void finish_stage(bool converged);
   // law application

@@ -130,17 +130,18 @@ void FixPlantCellFN::init()
   radius = radius_factor * support;
   active_cutoff = std::min(radius, support + neighbor->skin);
 
-  // every stored partner must stay reachable among the ghosts: partners closer than `radius`
-  // at the build separate by at most 2x the displacement that triggers a rebuild (auto), so
-  // 2*radius - support covers them; comm->init() runs after fixes are initialised
-  const double needed = 2.0 * radius - support;
-  if (comm->cutghostuser < needed) {
-    comm->cutghostuser = needed;
+  // a build finds the partners among owned and ghost atoms: the ghosts must reach `radius`.
+  // Later a partner that is no ghost is farther away than the ghost cutoff, hence than the
+  // active cutoff (<= pair cutoff + skin <= ghost cutoff): build_active() skips it, so the ghost
+  // cutoff need not grow with the displacement between builds. comm->init() runs after fixes
+  // are initialised.
+  if (comm->cutghostuser < radius) {
+    comm->cutghostuser = radius;
     if (comm->me == 0)
       utils::logmesg(lmp,
                      "fix plantcell/fn: ghost cutoff set to {:.6g} (radius {:.6g}, pair "
                      "cutoff {:.6g}, skin {:.6g})\n",
-                     needed, radius, support, neighbor->skin);
+                     radius, radius, support, neighbor->skin);
   }
 }
 
@@ -305,27 +306,38 @@ void FixPlantCellFN::build_active()
         (int **) memory->smalloc(active->maxatom * sizeof(int *), "plantcell/fn:firstneigh");
   }
 
+  // the mapped copy of a partner is its closest image when it lies within half a periodic
+  // length in every periodic direction (minimum image): then the search over its images is
+  // skipped (one sametag access per pair saved); a triclinic box always searches
+  const bool orthogonal = !domain->triclinic;
+  const double half[3] = {!orthogonal ? 0.0 : (domain->xperiodic ? 0.5 * domain->xprd : HUGE_VAL),
+                          !orthogonal ? 0.0 : (domain->yperiodic ? 0.5 * domain->yprd : HUGE_VAL),
+                          !orthogonal ? 0.0 : (domain->zperiodic ? 0.5 * domain->zprd : HUGE_VAL)};
   active_neighbors.clear();
   for (int i = 0; i < nlocal; i++) {
     active->ilist[i] = i;
     active->numneigh[i] = 0;
-    for (int k = 0; k < npartner[i]; k++) {
+    // partners are sorted by ID: with newton_pair on, the ones below tag[i] are listed by
+    // their own atoms (or owners), so they are not even looked up
+    const int first = newton_pair
+        ? (int) (std::upper_bound(partner[i], partner[i] + npartner[i], tag[i]) - partner[i])
+        : 0;
+    for (int k = first; k < npartner[i]; k++) {
       int j = atom->map(partner[i][k]);
-      if (j < 0)
-        PlantCellCompat::error_one(
-            lmp, FLERR,
-            fmt::format(
-                "Fix plantcell/fn: partner atom {} of atom {} is not within the ghost cutoff "
-                "{:.6g} at step {}; use rebuild auto or a larger comm_modify cutoff",
-                partner[i][k], tag[i], comm->get_comm_cutoff(), update->ntimestep));
-      j = domain->closest_image(i, j);
+      if (j < 0) continue;    // beyond the ghost cutoff: not within the active cutoff
+      double dx = x[i][0] - x[j][0];
+      double dy = x[i][1] - x[j][1];
+      double dz = x[i][2] - x[j][2];
+      if (!(fabs(dx) < half[0] && fabs(dy) < half[1] && fabs(dz) < half[2])) {
+        j = domain->closest_image(i, j);
+        dx = x[i][0] - x[j][0];
+        dy = x[i][1] - x[j][1];
+        dz = x[i][2] - x[j][2];
+      }
       const bool owned = j < nlocal;
       if (owned || newton_pair) {
         if (tag[i] > tag[j]) continue;
       }
-      const double dx = x[i][0] - x[j][0];
-      const double dy = x[i][1] - x[j][1];
-      const double dz = x[i][2] - x[j][2];
       if (dx * dx + dy * dy + dz * dz >= cutsq) continue;
       const int code = special_code(i, tag[j]);
       if (code < 0) continue;

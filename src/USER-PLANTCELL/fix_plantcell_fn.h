@@ -51,8 +51,12 @@ class FixPlantCellFN : public Fix, public PlantCell::NeighborProvider {
   int maxsize_restart() override;
 
   NeighList *neighbor_list() override { return active; }
-  // rebuild the fixed neighborhoods at the next re-neighboring (e.g. a new drying stage)
-  void request_rebuild() override { rebuild_requested = 1; }
+  // rebuild run: the neighborhoods are found again at every drying stage too. auto rebuilds by
+  // the displacement bound alone (exact; a stage's mass change moves no atom), never never.
+  void stage_started() override
+  {
+    if (policy == RUN) rebuild_requested = 1;
+  }
 
  private:
   enum Policy { NEVER, RUN, AUTO };

@@ -130,8 +130,9 @@ class NeighborProvider {
 
  public:
   virtual LAMMPS_NS::NeighList *neighbor_list() = 0;
-  // find the neighborhoods again at the next re-neighboring (the cells changed shape)
-  virtual void request_rebuild() = 0;
+  // a drying stage has begun: the provider finds its neighborhoods again at the next
+  // re-neighboring if its policy asks for that
+  virtual void stage_started() = 0;
 };
 
 // compute plantcell/cell: the per-cell metrics (plantcell_columns.h: CellColumn) of the last

@@ -100,3 +100,28 @@ TEST_F(FNMPI, NewtonOffListsCrossRankPairsOnBothRanks)
   for (const auto &p : unique) EXPECT_LE(distributed.count(p), 2u);
   EXPECT_GT(distributed.size(), unique.size());
 }
+
+// rebuild never, then the left half of the box (rank 0's subdomain on 2 ranks) slides 25 um to
+// the left: an atom that sat at x = 49 next to its partner at x = 51 (rank 1) moves to x = 24,
+// 26 um from rank 1's subdomain, beyond the ghost cutoff (18 um). The half list holds the
+// stored pairs now within cutoff + skin, on 2 ranks as on one (where every partner is an owned
+// atom): a partner that left the ghosts is skipped, not an error
+TEST_F(FNMPI, PartnersBeyondTheGhostsAreLeftOutAsOnOneRank)
+{
+  auto sliding = [](const std::string &newton) {
+    std::string d = deck(newton);
+    d.replace(d.find("fix fn all plantcell/fn\n"), 24, "fix fn all plantcell/fn rebuild never\n");
+    return d + "region left block 0 50 INF INF INF INF units box\ngroup left region left\n"
+               "displace_atoms left move -25 0 0 units box\nrun 0 post no\n";
+  };
+  command(sliding("on"));
+  const auto distributed = all_listed_pairs(lmp.get());
+  std::unique_ptr<LAMMPS_NS::LAMMPS> one(make_lammps(MPI_COMM_SELF));
+  run_commands(one.get(), sliding("on"));
+  const auto serial = all_listed_pairs(one.get());
+  EXPECT_EQ(distributed, serial);
+  auto *fn = dynamic_cast<LAMMPS_NS::FixPlantCellFN *>(lmp->modify->fix[lmp->modify->find_fix("fn")]);
+  EXPECT_GT(fn->compute_vector(2), 0.0);    // the slide made pairs the stored ones miss
+  EXPECT_EQ(fn->compute_vector(0), 1.0);    // never rebuilt
+  EXPECT_GT(serial.size(), 500u);
+}

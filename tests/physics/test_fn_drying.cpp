@@ -48,7 +48,7 @@ TEST_F(FNDrying, AutomaticPolicyGivesTheStageMetricsOfTheVerletList)
   const auto fixed = stage_rows(verlet + "\nfix fn all plantcell/fn rebuild auto");
   auto *fn =
       dynamic_cast<LAMMPS_NS::FixPlantCellFN *>(lmp->modify->fix[lmp->modify->find_fix("fn")]);
-  EXPECT_GE(fn->compute_vector(0), 5.0);    // rebuilt at least at every stage entry
+  EXPECT_GE(fn->compute_vector(0), 5.0);    // rebuilt by the displacement bound alone
   EXPECT_EQ(fn->compute_vector(2), 0.0);    // and nothing missed at the end
   EXPECT_LT(reference[4][PlantCell::StageCol::AREA_RATIO], 0.5);    // the cell did shrink
   for (int i = 0; i < 5; i++)
@@ -59,4 +59,25 @@ TEST_F(FNDrying, AutomaticPolicyGivesTheStageMetricsOfTheVerletList)
           j == PlantCell::StageCol::MIN_DISTANCE ? 1e-6 : 1e-6 * std::fabs(reference[i][j]);
       EXPECT_NEAR(fixed[i][j], reference[i][j], tolerance) << "stage " << i << " column " << j;
     }
+}
+
+// the drying fix asks for new neighborhoods at every stage: rebuild run finds them again then
+// (once at the run's set-up, once per stage), rebuild never keeps the first ones
+TEST_F(FNDrying, StagesRebuildTheNeighborhoodsOnlyUnderRebuildRun)
+{
+  const std::string verlet = "neighbor 1.0 bin\nneigh_modify every 1 delay 0 check yes";
+  auto builds = [&](const std::string &policy) {
+    const auto rows = stage_rows(verlet + "\nfix fn all plantcell/fn rebuild " + policy);
+    EXPECT_EQ(rows[4][PlantCell::StageCol::STAGE], 5.0) << policy;
+    auto *fn =
+        dynamic_cast<LAMMPS_NS::FixPlantCellFN *>(lmp->modify->fix[lmp->modify->find_fix("fn")]);
+    return fn->compute_vector(0);
+  };
+  EXPECT_EQ(builds("never"), 1.0);
+  // once at the set-up and once per stage; a request made in a stage that ends before the next
+  // re-neighboring (the fresh stage, nothing moves) is served with the next stage's: 5 or 6,
+  // not once per ramp increment (10 per stage)
+  const double run = builds("run");
+  EXPECT_GE(run, 5.0);
+  EXPECT_LE(run, 6.0);
 }

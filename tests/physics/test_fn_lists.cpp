@@ -114,8 +114,8 @@ TEST_F(FNLists, HalfListHoldsExactlyThePairsWithinCutoffPlusSkin)
   EXPECT_EQ(fn_vector(6), 0.0);
   // stored partners: within 1.5 x 12 um = 18 um
   EXPECT_GE(fn_vector(7), 3.14 * 18 * 18 / 25 * 0.7);
-  // the ghost cutoff was raised to 2 x 18 - 12 = 24 um
-  EXPECT_DOUBLE_EQ(lmp->comm->cutghostuser, 24.0);
+  // the ghost cutoff was raised to the stored radius, 18 um
+  EXPECT_DOUBLE_EQ(lmp->comm->cutghostuser, 18.0);
 }
 
 TEST_F(FNLists, NeverPolicyReportsMissedPairsAutoRebuilds)
