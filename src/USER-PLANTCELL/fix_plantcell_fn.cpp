@@ -139,9 +139,9 @@ void FixPlantCellFN::init()
     comm->cutghostuser = radius;
     if (comm->me == 0)
       utils::logmesg(lmp,
-                     "fix plantcell/fn: ghost cutoff set to {:.6g} (radius {:.6g}, pair "
+                     "fix plantcell/fn: ghost cutoff set to the stored radius {:.6g} (pair "
                      "cutoff {:.6g}, skin {:.6g})\n",
-                     radius, radius, support, neighbor->skin);
+                     radius, support, neighbor->skin);
   }
 }
 
@@ -309,10 +309,12 @@ void FixPlantCellFN::build_active()
   // the mapped copy of a partner is its closest image when it lies within half a periodic
   // length in every periodic direction (minimum image): then the search over its images is
   // skipped (one sametag access per pair saved); a triclinic box always searches
-  const bool orthogonal = !domain->triclinic;
-  const double half[3] = {!orthogonal ? 0.0 : (domain->xperiodic ? 0.5 * domain->xprd : HUGE_VAL),
-                          !orthogonal ? 0.0 : (domain->yperiodic ? 0.5 * domain->yprd : HUGE_VAL),
-                          !orthogonal ? 0.0 : (domain->zperiodic ? 0.5 * domain->zprd : HUGE_VAL)};
+  auto half_period = [&](int periodic, double length) {
+    return domain->triclinic ? 0.0 : (periodic ? 0.5 * length : HUGE_VAL);
+  };
+  const double half[3] = {half_period(domain->xperiodic, domain->xprd),
+                          half_period(domain->yperiodic, domain->yprd),
+                          half_period(domain->zperiodic, domain->zprd)};
   active_neighbors.clear();
   for (int i = 0; i < nlocal; i++) {
     active->ilist[i] = i;

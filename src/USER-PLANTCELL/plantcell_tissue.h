@@ -75,14 +75,24 @@ struct PeriodicBox {
 // NEIGHBOUR_REACH x its diameter.
 constexpr double IMAGE_TOLERANCE = 1.05;
 
+// the pairs of cells closer than NEIGHBOUR_REACH x the largest diameter (no periodic images):
+// the candidates of both the neighbour test of the layout and the periodic test
+inline std::vector<CellNeighbours> nearby_cells(const std::vector<Vec2> &centroids,
+                                                const std::vector<double> &diameters)
+{
+  if (centroids.empty()) return {};
+  const double largest = *std::max_element(diameters.begin(), diameters.end());
+  return neighbour_cells(centroids, NEIGHBOUR_REACH * largest, {0.0, 0.0});
+}
+
+// the periodic test with the nearby pairs already found
 inline bool spans_periodic_box(const std::vector<Vec2> &centroids,
-                               const std::vector<double> &diameters, const PeriodicBox &box)
+                               const std::vector<double> &diameters, const PeriodicBox &box,
+                               const std::vector<CellNeighbours> &nearby)
 {
   if (centroids.empty()) return false;
-  const double largest = *std::max_element(diameters.begin(), diameters.end());
-  const int n = (int) centroids.size();
-  std::vector<double> nearest(n, HUGE_VAL);
-  for (const CellNeighbours &p : neighbour_cells(centroids, NEIGHBOUR_REACH * largest, {0.0, 0.0})) {
+  std::vector<double> nearest(centroids.size(), HUGE_VAL);
+  for (const CellNeighbours &p : nearby) {
     const double dx = centroids[p.second].x - centroids[p.first].x;
     const double dy = centroids[p.second].y - centroids[p.first].y;
     const double d = std::sqrt(dx * dx + dy * dy);
@@ -91,6 +101,7 @@ inline bool spans_periodic_box(const std::vector<Vec2> &centroids,
   double spacing = 0.0;
   for (double d : nearest)
     if (d < HUGE_VAL) spacing = std::max(spacing, d);
+  const double largest = *std::max_element(diameters.begin(), diameters.end());
   const double image_reach = spacing > 0.0 ? IMAGE_TOLERANCE * spacing : NEIGHBOUR_REACH * largest;
   for (int d = 0; d < 2; d++) {
     if (!box.periodic[d]) continue;
@@ -104,6 +115,12 @@ inline bool spans_periodic_box(const std::vector<Vec2> &centroids,
   return false;
 }
 
+inline bool spans_periodic_box(const std::vector<Vec2> &centroids,
+                               const std::vector<double> &diameters, const PeriodicBox &box)
+{
+  return spans_periodic_box(centroids, diameters, box, nearby_cells(centroids, diameters));
+}
+
 // the layout of the cells: boundary cells (fewer than six neighbours) in the outline, the others
 // inner; no outline (every cell inner) for fewer than three boundary cells, cells in a line, or
 // a tissue that spans its periodic box
@@ -115,14 +132,13 @@ inline TissueLayout tissue_layout(const std::vector<Vec2> &centroids,
   TissueLayout layout;
   layout.inner.assign(n, 0);
   if (n == 0) return layout;
-  if (spans_periodic_box(centroids, diameters, box)) {
+  const std::vector<CellNeighbours> nearby = nearby_cells(centroids, diameters);
+  if (spans_periodic_box(centroids, diameters, box, nearby)) {
     layout.inner.assign(n, 1);
     return layout;
   }
-  const double largest = *std::max_element(diameters.begin(), diameters.end());
   std::vector<int> neighbours(n, 0);
-  for (const CellNeighbours &p :
-       neighbour_cells(centroids, NEIGHBOUR_REACH * largest, {0.0, 0.0})) {
+  for (const CellNeighbours &p : nearby) {
     const double dx = centroids[p.second].x - centroids[p.first].x;
     const double dy = centroids[p.second].y - centroids[p.first].y;
     const double reach = NEIGHBOUR_REACH * 0.5 * (diameters[p.first] + diameters[p.second]);

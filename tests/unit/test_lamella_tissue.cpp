@@ -145,8 +145,8 @@ TEST(Tissue, SpreadOfASample)
 TEST(Tissue, PeriodicTissueSpansItsBoxAFreeClusterDoesNot)
 {
   const double pitch = 168.85, D = 163.5;
-  // a periodic 6 x 4 packing fills its box: in x the centroids reach 5.5 pitches, plus the
-  // neighbour reach 1.25 D: over the period of 6 pitches
+  // a periodic 6 x 4 packing fills its box: in x its centroids reach over 5.5 of the period's 6
+  // pitches, leaving a gap of half a pitch, less than 1.05 x its neighbour spacing (one pitch)
   std::vector<Vec2> packing;
   for (int c = 0; c < 24; c++) packing.push_back(hex_packing_centre(c, 6, pitch));
   const Vec2 period = hex_packing_period(6, 4, pitch);
