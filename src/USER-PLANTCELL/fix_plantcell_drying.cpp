@@ -79,7 +79,7 @@ constexpr double DEFAULT_SOLIDS = 0.48, DEFAULT_CONTRACTION = 0.16;
 // version of the restart record (1: no per-cell rates; 2: the thickness and the kernel kept by
 // the fix; 3: the fluid model owns them, rows carry their column count; 4: the fresh per-cell
 // metrics of the tissue columns)
-constexpr int RESTART_FORMAT = 4;
+constexpr int RESTART_FORMAT = 5;
 enum CommStage { COMM_MASS, COMM_RHO };
 
 // the keywords' settings before the stage control exists
@@ -101,7 +101,7 @@ struct Settings {
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), solids(DEFAULT_SOLIDS), thickness_law(ThicknessLaw::PLANE_STRAIN),
     contraction(DEFAULT_CONTRACTION), stiffening(0.0), virial_correction(0), virial_given(false), control({1.0}, 1, 1, 1e-3, 1e-5), x_applied(1.0),
-    stage_start(-1), have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0),
+    stage_start(-1), have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0), ref_fluid_area(0.0),
     ref_roundness(0.0), ref_tissue_area(0.0), fresh_mass(0.0), thickness_ratio(1.0), cell(nullptr), fluid(nullptr),
     list(nullptr), ambient(0.0), stopped_run(false), rates_evaluated(false),
     stage_wall_start(0.0), comm_stage(COMM_MASS)
@@ -719,6 +719,10 @@ void FixPlantCellDrying::fill_row(bool converged, StageReport::Row &row)
   row[S::BROKEN] = 0.0;
   for (const WallModel *w : walls) row[S::BROKEN] += w->broken_links();
   fill_tissue_columns(row, row[S::AREA_RATIO]);
+  double fluid_area, margin;
+  fluid_margin(fluid_area, margin);
+  row[S::FLUID_AREA_RATIO] = ref_fluid_area > 0.0 ? fluid_area / ref_fluid_area : 0.0;
+  row[S::MARGIN] = margin;
   for (int c = 0; c < S::COUNT; c++)
     if (!std::isfinite(row[c]))
       error->all(FLERR,
@@ -737,6 +741,8 @@ void FixPlantCellDrying::take_reference(const double *m)
   ref_diameter = m[CellCol::DIAMETER];
   ref_perimeter = m[CellCol::PERIMETER];
   ref_roundness = m[CellCol::ROUNDNESS];
+  double margin;
+  fluid_margin(ref_fluid_area, margin);
   const int ncells = cell->cell_count();
   const int columns[5] = {CellCol::AREA, CellCol::ROUNDNESS, CellCol::CENTROID_X,
                           CellCol::CENTROID_Y, CellCol::DIAMETER};
@@ -745,6 +751,29 @@ void FixPlantCellDrying::take_reference(const double *m)
     for (int k = 0; k < 5; k++) ref_cells[5 * c + k] = cell->cell_row(c)[columns[k]];
   set_layout();
   have_reference = true;
+}
+
+/* ----------------------------------------------------------------------
+   the mean fluid area of the cells with a wall ring (the fluid fill times the polygon area) and
+   their mean fluid-free margin, (A - fluid area) / P: the band between the wall polygon and the
+   fluid, about one particle spacing wide (the resolution error of A lives in it)
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::fluid_margin(double &fluid_area, double &margin) const
+{
+  fluid_area = margin = 0.0;
+  int rings = 0;
+  for (int c = 0; c < cell->cell_count(); c++) {
+    const double *m = cell->cell_row(c);
+    // (no fill without a fluid model: then both stay 0)
+    if (m[CellCol::RING] == 0.0 || !(m[CellCol::PERIMETER] > 0.0) || !(m[CellCol::FLUID_FILL] > 0.0))
+      continue;
+    const double area = m[CellCol::AREA], fluid = m[CellCol::FLUID_FILL] * area;
+    fluid_area += fluid;
+    margin += (area - fluid) / m[CellCol::PERIMETER];
+    rings++;
+  }
+  if (rings > 0) fluid_area /= rings, margin /= rings;
 }
 
 /* ----------------------------------------------------------------------
@@ -1087,7 +1116,7 @@ void FixPlantCellDrying::write_restart(FILE *file)
   buf.insert(buf.end(),
              {(double) s.stage, x_applied, (double) s.ramp_step, (double) stage_start,
               (double) have_reference, ref_area, ref_diameter, ref_perimeter, ref_roundness,
-              fresh_mass, thickness_ratio, s.convergence.ke_peak,
+              ref_fluid_area, fresh_mass, thickness_ratio, s.convergence.ke_peak,
               s.convergence.previous_metric, (double) s.convergence.have_metric});
   report.pack(buf);
   buf.push_back((double) ref_cells.size());
@@ -1126,6 +1155,7 @@ void FixPlantCellDrying::restart(char *raw)
   ref_diameter = buf[k++];
   ref_perimeter = buf[k++];
   ref_roundness = buf[k++];
+  ref_fluid_area = buf[k++];
   fresh_mass = buf[k++];
   thickness_ratio = buf[k++];
   s.convergence.ke_peak = buf[k++];

@@ -72,6 +72,7 @@ class FixPlantCellDrying : public Fix {
   std::vector<double> ref_cells;
   PlantCell::TissueLayout layout;
   double ref_tissue_area;
+  double ref_fluid_area;    // fresh mean fluid area of a cell
   double fresh_mass;          // fresh total mass of the group
   double thickness_ratio;     // T/T0 (the thickness law; T0 = the pair style's thickness)
   PlantCell::StageReport report;
@@ -114,6 +115,7 @@ class FixPlantCellDrying : public Fix {
   double kinetic_energy();
   double force_residual(const double *);
   double min_pair_distance();
+  void fluid_margin(double &fluid_area, double &margin) const;
   tagint max_molecule() const;
 };
 

@@ -96,7 +96,8 @@ struct StageCol {
     COMPACTNESS, TURGOR, DENSITY, CONSISTENCY, LEAKS, MIN_DISTANCE, NEIGH_MAX, MASS_RATIO,
     THICKNESS, STEPS, CONVERGED, WALL_TIME, NEIGHBOR_LOAD, RESIDUAL, BROKEN,
     TISSUE_AREA_RATIO, POROSITY, AREA_SD, AREA_MIN, AREA_MAX, ROUNDNESS_SD, ROUNDNESS_MIN,
-    ROUNDNESS_MAX, AREA_INNER, AREA_BOUNDARY, ROUNDNESS_INNER, ROUNDNESS_BOUNDARY, COUNT
+    ROUNDNESS_MAX, AREA_INNER, AREA_BOUNDARY, ROUNDNESS_INNER, ROUNDNESS_BOUNDARY,
+    FLUID_AREA_RATIO, MARGIN, COUNT
   };
 };
 
@@ -142,6 +143,10 @@ constexpr ColumnInfo STAGE_COLUMNS[StageCol::COUNT] = {
     {"A/A0_boundary", "", "mean over the boundary cells of the cell area ratio (0: none)"},
     {"R/R0_inner", "", "mean over the inner cells of the cell roundness ratio"},
     {"R/R0_boundary", "", "mean over the boundary cells of the cell roundness ratio (0: none)"},
+    {"Af/Af0", "",
+     "mean fluid area (fluid volume sum m/(rho T) of a cell) over its fresh value"},
+    {"margin", "distance",
+     "mean fluid-free margin inside the wall polygon: (A - fluid area)/P over the cells"},
 };
 
 }    // namespace PlantCell

@@ -205,6 +205,25 @@ TEST_F(FixDrying, ConvergesBeforeTheCapWithLooseTolerances)
   }
 }
 
+TEST_F(FixDrying, FluidAreaFollowsMassOverDensityAndTheMarginIsAboutHalfASpacing)
+{
+  command(drying_deck("fix dry fluid plantcell/drying cell cell schedule 1.0 0.6 every 50 "
+                      "ramp 2 max_steps 1500"));
+  command("run 100000");
+  const auto r = rows(2);
+  EXPECT_DOUBLE_EQ(r[0][FLUID_AREA], 1.0);
+  // the fluid's area sum m/(rho T) over its fresh value: the mass ratio over the density ratio
+  // (the mean density: to the density's spread within the cell)
+  const double mass_over_density = r[1][MASS] / (r[1][DENSITY] / r[0][DENSITY]);
+  EXPECT_NEAR(r[1][FLUID_AREA], mass_over_density, 2e-4);
+  EXPECT_LT(r[1][FLUID_AREA], r[1][AREA] - 0.01);    // the margin's share grows as the cell shrinks
+  // the fluid-free band inside the wall polygon is about half a fluid spacing (5.47 um) wide,
+  // and wider once the wall wrinkles
+  EXPECT_GT(r[0][MARGIN], 0.3 * 5.47);
+  EXPECT_LT(r[0][MARGIN], 0.8 * 5.47);
+  EXPECT_GT(r[1][MARGIN], r[0][MARGIN]);
+}
+
 TEST_F(FixDrying, IsotropicThicknessFollowsTheArea)
 {
   command(drying_deck("fix dry fluid plantcell/drying cell cell schedule 1.0 0.6 every 50 "
