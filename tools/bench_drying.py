@@ -27,14 +27,16 @@ Matrices:
   --full     (default) seven cells and unit cell at coarse (1.5), default (1) and fine (0.67)
              spacing in every mode (APS not at fine: O(N^2)), and clusters of 19 and 91 real
              cells and of 7 and 19 unit cells with the Verlet list and FN; about 1 h on 2 cores
-  --scaling  tissue scale: clusters of 7, 91 and 721 real cells and of 1, 19 and 127 unit cells
-             (7, 133 and 889 real cells) through the full schedule with SHORTENED stages (see
-             SCALING_VARS), FN, 1 rank, the largest also on 2 ranks; cost per real cell and
-             step and per stage, memory per particle
+  --scaling  tissue scale: free patches of 127, 721 and 4921 real cells and of 19, 127 and
+             721 unit cells (133, 889 and 5047 real cells; the largest 1.2 cm^2) through the
+             full schedule with SHORT capped stages (SCALING_STAGE_STEPS), FN, 1 and 2 ranks, the
+             middle size also on 3 (oversubscribed: a check); cost per real cell and step,
+             parallel efficiency, memory per particle, peak memory per rank
 --jobs N runs N single-rank runs at a time (default 1: timings on an otherwise idle machine).
 --check exits with status 1 unless the physics holds (timings are never checked): no run leaks a
 particle, the neighbor modes of one scene and resolution give the same stage metrics (relative
-1e-3), and every unit-cell run is within 5 % of the reference at every stage.
+1e-3), so do 2 and 3 ranks against 1 (--scaling), and every unit-cell run is within 5 % of the
+reference at every stage.
 """
 import argparse
 import concurrent.futures
@@ -57,15 +59,26 @@ SEED_UNIT = {1.0: (1, 1, 1, 1), 0.8: (0.9408, 0.9699, 0.9699, 1.0001),
              0.2: (0.7619, 0.8728, 0.8729, 0.9999)}
 RESOLUTIONS = {"coarse": 1.5, "default": 1.0, "fine": 0.67}
 MODES = ["aps", "cll", "verlet", "fn"]
-# --scaling: every stage 2 us (4 ramp increments 0.4 us apart + 0.4 us of relaxation) instead of
-# the examples' 16 us: the cost per step of every stage, not relaxed metrics
-SCALING_VARS = {"ramp": "4", "stage_time": "2.0"}
+# --scaling: every stage SCALING_STAGE_STEPS steps (4 ramp increments at the checks, the rest
+# relaxation; capped, not converged): the cost per step of drying patches of every size, not
+# relaxed metrics; one FIRE control per patch as in the tissue examples, a dump frame per stage
+SCALING_STAGE_STEPS = 200
+SCALING_DT = {"real": 0.011, "unit": 0.0184}    # us, the drying inputs' time steps at resolution 1
+# patch sizes (rings): 127 real cells / 19 unit cells up to the 1 cm^2 tissue (4921 real cells,
+# 721 unit cells = 5047 real cells: 1.2 cm^2 of cells at their packing, the outlines through the
+# boundary centroids 1.19 and 1.12 cm^2)
+SCALING_RINGS = {"real": (6, 15, 40), "unit": (2, 6, 15)}
+
+
+def scaling_vars(kind):
+    stage = f"{SCALING_STAGE_STEPS * SCALING_DT[kind]:.4f}"
+    return {"ramp": "4", "stage_time": stage, "dump_every": stage, "relax_parts": "all"}
 # names of a run's settings that are fix plantcell/drying keywords: they go to the inputs as one
 # -var drying "keyword value ..." (appended to the fix, so they override its values); the other
 # names are input variables (-var NAME VALUE)
 DRYING_KEYWORDS = {"schedule", "solids", "contraction", "stiffening", "thickness", "ramp",
                    "ke_tol", "area_tol", "max_steps", "every", "virial_correction"}
-FULL_STAGE_TIME = 16.0    # us, the examples' stage (step cap)
+GNU_TIME = "/usr/bin/time"    # Debian package time: the peak memory of a run
 
 
 # the unit cell with a coarser effective wall: 126 wall particles (10.8 um apart, the fluid
@@ -87,6 +100,12 @@ class Run:
         if self.kind == "unit":
             return ("unit cell" if self.rings == 0 else f"{self.cells} unit cells") + suffix
         return ("seven cells" if self.rings == 1 else f"{self.cells} cells") + suffix
+
+    @property
+    def settings(self):
+        """everything but the ranks: runs that must give the same rows"""
+        return (self.kind, self.rings, self.mode, self.res, tuple(sorted(self.extra.items())),
+                self.variant[0] if self.variant else None)
 
     @property
     def label(self):
@@ -120,10 +139,12 @@ def matrix(name):
             runs += [Run(kind, rings, m, "default") for m in ("verlet", "fn")]
         runs += [Run("unit", 0, m, "default", variant=COARSE_WALL) for m in ("verlet", "fn")]
     elif name == "scaling":
-        for kind, sizes in (("real", (1, 5, 15)), ("unit", (0, 2, 6))):
+        for kind, sizes in SCALING_RINGS.items():
             for rings in sizes:
-                runs.append(Run(kind, rings, "fn", "default", 1, SCALING_VARS))
-            runs.append(Run(kind, sizes[-1], "fn", "default", 2, SCALING_VARS))
+                runs += [Run(kind, rings, "fn", "default", ranks, scaling_vars(kind))
+                         for ranks in (1, 2)]
+            # 3 ranks on 2 cores (oversubscribed): a check of the decomposition, not a timing
+            runs.append(Run(kind, sizes[1], "fn", "default", 3, scaling_vars(kind)))
     return runs
 
 
@@ -159,6 +180,8 @@ def execute(run, out_dir, lmp):
     cmd += input_variables({**run.extra, **(run.variant[1] if run.variant else {})})
     if run.ranks > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(run.ranks)] + cmd
+    if os.path.exists(GNU_TIME):    # peak resident set of the largest process (a rank)
+        cmd = [GNU_TIME, "-f", "%M", "-o", "peak_rss_kB.txt"] + cmd
     proc = subprocess.run(cmd, cwd=folder, capture_output=True, text=True, check=False)
     log = os.path.join(folder, "log.lammps")
     text = open(log).read() if os.path.exists(log) else ""
@@ -186,6 +209,9 @@ def collect(run, out_dir):
     folder = os.path.join(out_dir, "runs", run.label)
     with open(os.path.join(folder, "log.lammps")) as f:
         result = parse_log(f.read())
+    rss = os.path.join(folder, "peak_rss_kB.txt")
+    result["peak_rss_MB"] = (float(open(rss).read().split()[-1]) / 1024 if os.path.exists(rss)
+                             else float("nan"))
     with open(os.path.join(folder, run.csv_name)) as f:
         result["stages"] = list(csv.DictReader(line for line in f if not line.startswith("#")))
     return result
@@ -264,6 +290,17 @@ def check(runs, results, table):
                     if abs(float(b[m]) / float(a[m]) - 1.0) > 1e-3:
                         failures.append(f"{other.label} differs from {members[0].label}: {m} at "
                                         f"x = {a['x']}: {b[m]} against {a[m]}")
+    # the same scene and settings on 2 and 3 ranks: the rows of 1 rank (--scaling)
+    single = {r.settings: r for r in runs if r.ranks == 1}
+    for r in runs:
+        one = single.get(r.settings)
+        if r.ranks == 1 or not one or one.label not in results:
+            continue
+        for a, b in zip(results[one.label]["stages"], results[r.label]["stages"]):
+            for m in METRICS + ["A_t/A_t0"]:
+                if abs(float(b[m]) / float(a[m]) - 1.0) > 1e-3:
+                    failures.append(f"{r.label} differs from {one.label}: {m} at x = {a['x']}: "
+                                    f"{b[m]} against {a[m]}")
     for row in table:
         if "unit" in row["scene"] and row.get("err_ref_max", 0.0) > 0.05:
             failures.append(f"{row['run']}: {100 * row['err_ref_max']:.2f} % from the reference")
@@ -284,12 +321,13 @@ def report(name, runs, results, out, jobs):
                "resolution": r.res, "spacing_factor": RESOLUTIONS[r.res], "ranks": r.ranks,
                "atoms": res["atoms"], "steps": res["steps"], "dt_us": res["dt"],
                "loop_s": res["loop_s"]}
-        for k in ("pair_s", "bond_s", "neigh_s", "comm_s", "modify_s", "other_s"):
+        for k in ("pair_s", "bond_s", "neigh_s", "comm_s", "output_s", "modify_s", "other_s"):
             row[k] = res[k]
         row["us_per_particle_step"] = 1e6 * res["loop_s"] * r.ranks / max(1, res["steps"]) / max(
             1, res["atoms"])
         row["us_per_real_cell_step"] = 1e6 * res["loop_s"] / max(1, res["steps"]) / r.real_cells
         row["kB_per_particle"] = 1e3 * res["mem_max_rank_MB"] * r.ranks / max(1, res["atoms"])
+        row["peak_rss_MB"] = res["peak_rss_MB"]
         row["stage_walltime_s"] = " ".join(f"{float(s['walltime']):.2f}" for s in res["stages"])
         row["steps_per_stage"] = " ".join(s["steps"] for s in res["stages"])
         row["leaks_max"] = max(int(float(s["leaks"])) for s in res["stages"])
@@ -304,6 +342,12 @@ def report(name, runs, results, out, jobs):
         table.append(row)
         for s in res["stages"]:
             stage_rows.append({"run": r.label, **s})
+    # parallel efficiency t(1 rank) / (ranks x t(ranks)) of the same scene and settings
+    single = {r.settings: row for r, row in zip(runs, table) if r.ranks == 1}
+    for r, row in zip(runs, table):
+        one = single.get(r.settings)
+        if one:
+            row["parallel_efficiency"] = one["loop_s"] / (r.ranks * row["loop_s"])
     fields = list(dict.fromkeys(k for row in table for k in row))
     with open(os.path.join(out, "bench_drying.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
@@ -336,16 +380,16 @@ def markdown(name, table, ref_run, jobs):
     lines.append("")
     if name == "scaling":
         lines += ["| scene | real cells | atoms | ranks | steps | loop (s) | us per real cell-step "
-                  "| s per real cell and full stage (16 us) | kB per particle | Pair % | Neigh % | "
-                  "Modify % |", "|" + "---|" * 12]
+                  "| parallel efficiency | kB per particle | peak RSS per rank (MB) | Pair % | "
+                  "Neigh % | Modify % | Output % |", "|" + "---|" * 14]
         for r in table:
             lines.append(
                 f"| {r['scene']} | {r['real_cells']} | {r['atoms']} | {r['ranks']} | {r['steps']} "
                 f"| {r['loop_s']:.1f} | {r['us_per_real_cell_step']:.2f} | "
-                f"{r['us_per_real_cell_step'] * 1e-6 * FULL_STAGE_TIME / r['dt_us']:.4f} | "
-                f"{r['kB_per_particle']:.2f} | "
-                f"{100 * r['pair_s'] / r['loop_s']:.0f} | {100 * r['neigh_s'] / r['loop_s']:.1f} | "
-                f"{100 * r['modify_s'] / r['loop_s']:.0f} |")
+                f"{r.get('parallel_efficiency', float('nan')):.2f} | {r['kB_per_particle']:.2f} | "
+                f"{r['peak_rss_MB']:.0f} | {100 * r['pair_s'] / r['loop_s']:.0f} | "
+                f"{100 * r['neigh_s'] / r['loop_s']:.1f} | {100 * r['modify_s'] / r['loop_s']:.0f} | "
+                f"{100 * r['output_s'] / r['loop_s']:.1f} |")
         return "\n".join(lines) + "\n"
     lines += ["| scene | mode | resolution | atoms | steps | loop (s) | us/particle-step | Neigh % "
               "| err A | err D | err P | err R | err max | seed err max | stage times (s) |",

@@ -4,7 +4,7 @@ each cell's wall ring drawn as a closed line in its own colour, its fluid as poi
 middle-lamella links (bonds between cells) as short black lines.
 
   render_stages.py --run DUMP STAGES.csv DATA [--run ...] --out PNG [--title TEXT]
-                   [--labels A,B] [--fluid-every N]
+                   [--labels A,B] [--fluid-every N] [--window all|XLO,XHI,YLO,YHI ...]
   render_stages.py --run DUMP - DATA --frames 0,-1 --out PNG
 
 One row of panels per --run. DUMP: a text dump with columns id mol type x y (dump custom, as the
@@ -12,7 +12,9 @@ drying examples write). STAGES.csv: the fix plantcell/drying table; each stage i
 last dump frame at or before its end step (the steps column summed). DATA: the write_data file of
 the same atoms, atom_style hybrid angle sph as in the examples (its bonds: those within a cell
 are the wall ring, those between cells the middle-lamella links). Prints, per panel, the number
-of cells and lamella links and the longest link.
+of cells and lamella links and the longest link. --window (one per --run, in order): draw only
+that rectangle of the row's scene (e.g. a corner of a large tissue, as a second row of the same
+run); "all" is the whole scene.
 Needs matplotlib (Debian's python3-matplotlib).
 """
 import argparse
@@ -100,7 +102,8 @@ def draw(ax, atoms, ring, lamella, fluid_every, title):
     cmap = plt.get_cmap("tab10")
     walls = {}
     for a, b in ring:
-        walls.setdefault(atoms[a][0], set()).update((a, b))
+        if a in atoms and b in atoms:    # (a --window keeps whole cells only)
+            walls.setdefault(atoms[a][0], set()).update((a, b))
     for m, ids in walls.items():
         ids = sorted(ids)
         xs = [atoms[i][2] for i in ids] + [atoms[ids[0]][2]]
@@ -130,7 +133,13 @@ def main():
     p.add_argument("--title", default="")
     p.add_argument("--fluid-every", type=int, default=1, help="draw every Nth fluid particle")
     p.add_argument("--dpi", type=int, default=130)
+    p.add_argument("--window", action="append", default=[],
+                   help="per --run: all or XLO,XHI,YLO,YHI (distance units)")
     args = p.parse_args()
+    windows = [None if w == "all" else [float(v) for v in w.split(",")] for w in args.window]
+    if len(windows) > len(args.run) or any(w is not None and len(w) != 4 for w in windows):
+        sys.exit("render_stages: --window takes all or XLO,XHI,YLO,YHI, at most one per --run")
+    windows += [None] * (len(args.run) - len(windows))
 
     labels = args.labels.split(",") if args.labels else [""] * len(args.run)
     rows = []
@@ -143,20 +152,25 @@ def main():
         else:
             panels = [(f"x = {x:g}", max(s for s in steps if s <= end))
                       for x, end in stage_steps(csv_path, steps[0])]
-        rows.append((dump, data, panels))
-    ncols = max(len(p) for _, _, p in rows)
+        rows.append((dump, data, panels, windows[len(rows)]))
+    ncols = max(len(p) for _, _, p, _ in rows)
     fig, axes = plt.subplots(len(rows), ncols, figsize=(3.2 * ncols, 3.4 * len(rows)), squeeze=False)
-    for r, (dump, data, panels) in enumerate(rows):
+    for r, (dump, data, panels, window) in enumerate(rows):
         ring, lamella = read_bonds(data)
         frames = dict(read_frames(dump, {s for _, s in panels}))
+        if window:    # the cells with a wall particle in the window
+            for step, atoms in frames.items():
+                inside = {a[0] for a in atoms.values() if window[0] <= a[2] <= window[1]
+                          and window[2] <= a[3] <= window[3]}
+                frames[step] = {i: a for i, a in atoms.items() if a[0] in inside}
         for c, (label, step) in enumerate(panels):
             title = f"{labels[r]}, {label}" if labels[r] else label
             longest, ncells = draw(axes[r][c], frames[step], ring, lamella, args.fluid_every, title)
             print(f"{title}: step {step}, {ncells} cells, {len(lamella)} lamella links, longest "
                   f"{longest:.3f} (distance units)")
-        # one frame of reference per row: its first panel's extent
-        x0, x1 = axes[r][0].get_xlim()
-        y0, y1 = axes[r][0].get_ylim()
+        # one frame of reference per row: the window, or its first panel's extent
+        x0, x1 = window[:2] if window else axes[r][0].get_xlim()
+        y0, y1 = window[2:] if window else axes[r][0].get_ylim()
         for c in range(ncols):
             if c >= len(panels):
                 axes[r][c].axis("off")
