@@ -283,28 +283,25 @@ def check(runs, results, table):
         if not r.extra and r.ranks == 1:
             groups.setdefault((r.kind, r.rings, r.res, r.scene), []).append(r)
     for members in groups.values():
-        base = results[members[0].label]["stages"]
         for other in members[1:]:
-            for a, b in zip(base, results[other.label]["stages"]):
-                for m in METRICS:
-                    if abs(float(b[m]) / float(a[m]) - 1.0) > 1e-3:
-                        failures.append(f"{other.label} differs from {members[0].label}: {m} at "
-                                        f"x = {a['x']}: {b[m]} against {a[m]}")
+            failures += rows_differ(results, members[0], other, METRICS)
     # the same scene and settings on 2 and 3 ranks: the rows of 1 rank (--scaling)
     single = {r.settings: r for r in runs if r.ranks == 1}
     for r in runs:
         one = single.get(r.settings)
-        if r.ranks == 1 or not one or one.label not in results:
-            continue
-        for a, b in zip(results[one.label]["stages"], results[r.label]["stages"]):
-            for m in METRICS + ["A_t/A_t0"]:
-                if abs(float(b[m]) / float(a[m]) - 1.0) > 1e-3:
-                    failures.append(f"{r.label} differs from {one.label}: {m} at x = {a['x']}: "
-                                    f"{b[m]} against {a[m]}")
+        if r.ranks > 1 and one and one.label in results:
+            failures += rows_differ(results, one, r, METRICS + ["A_t/A_t0"])
     for row in table:
         if "unit" in row["scene"] and row.get("err_ref_max", 0.0) > 0.05:
             failures.append(f"{row['run']}: {100 * row['err_ref_max']:.2f} % from the reference")
     return failures
+
+
+def rows_differ(results, base, other, metrics):
+    """the stage metrics where run `other` differs from run `base` by more than 1e-3 (relative)"""
+    return [f"{other.label} differs from {base.label}: {m} at x = {a['x']}: {b[m]} against {a[m]}"
+            for a, b in zip(results[base.label]["stages"], results[other.label]["stages"])
+            for m in metrics if abs(float(b[m]) / float(a[m]) - 1.0) > 1e-3]
 
 
 def report(name, runs, results, out, jobs):

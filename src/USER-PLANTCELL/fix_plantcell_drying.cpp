@@ -101,8 +101,8 @@ struct Settings {
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), solids(DEFAULT_SOLIDS), thickness_law(ThicknessLaw::PLANE_STRAIN),
     contraction(DEFAULT_CONTRACTION), stiffening(0.0), virial_correction(0), virial_given(false), control({1.0}, 1, 1, 1e-3, 1e-5), x_applied(1.0),
-    stage_start(-1), have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0), ref_fluid_area(0.0),
-    ref_roundness(0.0), ref_tissue_area(0.0), fresh_mass(0.0), thickness_ratio(1.0), cell(nullptr), fluid(nullptr),
+    stage_start(-1), have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0),
+    ref_roundness(0.0), ref_tissue_area(0.0), ref_fluid_area(0.0), fresh_mass(0.0), thickness_ratio(1.0), cell(nullptr), fluid(nullptr),
     list(nullptr), ambient(0.0), stopped_run(false), rates_evaluated(false),
     stage_wall_start(0.0), comm_stage(COMM_MASS)
 {
@@ -756,7 +756,7 @@ void FixPlantCellDrying::take_reference(const double *m)
 /* ----------------------------------------------------------------------
    the mean fluid area of the cells with a wall ring (the fluid fill times the polygon area) and
    their mean fluid-free margin, (A - fluid area) / P: the band between the wall polygon and the
-   fluid, about one particle spacing wide (the resolution error of A lives in it)
+   fluid, about half a fluid spacing wide (the resolution error of A lives in it)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellDrying::fluid_margin(double &fluid_area, double &margin) const
