@@ -8,11 +8,13 @@ Three jobs of one drying example (shortened stages, so that the test is quick), 
 folder under DIR, all through tools/resume_drying.sh (restart files every STEPS steps and at every
 stage end, examples/common/in.drying_run):
   straight  runs to the end of the schedule;
-  killed    is killed with SIGKILL while the third stage runs (after a checkpoint inside that
-            stage), then the same command resumes it from the last complete checkpoint;
+  killed    is killed with SIGKILL (every process of the job, the MPI ranks included) while the
+            third stage runs (after a checkpoint inside that stage), then the same command
+            resumes it from the last complete checkpoint;
   single    the example without checkpoints (one run), for information only: its rows differ by
             the round-off of the neighbor-list rebuilds and atom sorts at the run ends.
-Asserted: the killed job had finished fewer stages than the schedule when it was killed, its
+Asserted: the killed job had finished fewer stages than the schedule when it was killed, the
+wrapper refuses to resume while another process holds the job's log open (a rank still running), its
 resumed run started from a checkpoint after step 0, and its stage rows equal the straight job's
 to 1e-6 of each column's scale (every column but walltime). Exit 0 ok, 1 failed, 77 no lmp.
 """
@@ -36,6 +38,21 @@ def manifest_entries(path):
     with open(path) as f:
         return [(int(float(w[0])), w[1], int(float(w[2])))
                 for w in (line.split() for line in f if line.strip() and not line.startswith("#"))]
+
+
+def session_processes(sid):
+    """pids of the processes (not zombies) in session sid."""
+    found = []
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                with open(f"/proc/{d}/stat") as f:
+                    fields = f.read().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[3]) == sid and fields[0] != "Z":
+                found.append(int(d))
+    return found
 
 
 def main():
@@ -94,7 +111,16 @@ def main():
         print(f"the job ended (code {job.returncode}) before a checkpoint inside stage 3: cannot test")
         return 1
     time.sleep(0.2)    # into the next run, between checkpoints
-    os.killpg(job.pid, signal.SIGKILL)
+    # the whole job: Open MPI puts every rank in a process group of its own, so a SIGKILL to the
+    # wrapper's group alone would leave the ranks writing checkpoints for a few seconds more
+    # (measured), concurrently with the resumed job
+    while session_processes(job.pid):
+        for pid in session_processes(job.pid):
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        time.sleep(0.05)
     job.wait()
     entries = manifest_entries(manifest)
     done = len(read_table(os.path.join(killed, name + ".csv"))[1]) if os.path.exists(
@@ -103,6 +129,15 @@ def main():
     print(f"killed at about step {last[0]}+: {done} of {stages} stages in its CSV, last checkpoint "
           f"{last[1]} at step {last[0]} ({last[2]} stage(s) to go)")
     ok = done < stages and last[0] > 0 and last[2] > 0
+    # the wrapper refuses to resume while a process of the old job still writes its log
+    with open(os.path.join(killed, f"log.{name}"), "a") as log:
+        holder = subprocess.Popen(["sleep", "60"], stdout=log)
+    refused = subprocess.run([WRAPPER, src, str(args.every)], cwd=killed, env=env, capture_output=True,
+                             text=True)
+    holder.kill()
+    holder.wait()
+    print(f"resume while log.{name} is open elsewhere: exit {refused.returncode}, {refused.stderr.strip()}")
+    ok &= refused.returncode == 1 and f"process {holder.pid} still writes" in refused.stderr
     t1 = time.time()
     wrapper(killed, src)
     resumed_logs = [f for f in os.listdir(killed) if f.startswith(f"log.{name}.resumed.")]

@@ -44,6 +44,18 @@ lmp="${LMP:-$here/build/lammps/lmp}"
 read -r -a mpirun <<< "${MPIRUN:-}"
 manifest="$name.checkpoints"
 
+# a rank of an earlier job in this folder that still runs would write checkpoints beside this one:
+# Open MPI gives every rank a process group of its own, so a kill of mpirun alone leaves the
+# ranks running (measured: they go on with the schedule); the job's rank 0 holds its log open
+folder="$(pwd -P)"
+holder="$(find /proc/[0-9]*/fd -maxdepth 1 \( -lname "$folder/log.$name" -o -lname "$folder/log.$name.resumed.*" \) \
+  -printf '%h\n' 2>/dev/null | head -n 1 || true)"
+if [[ -n "$holder" ]]; then
+  pid="${holder#/proc/}"; pid="${pid%/fd}"
+  echo "resume_drying.sh: process $pid still writes the log of $name in $folder (a rank of the interrupted job?): kill every process of the job first" >&2
+  exit 1
+fi
+
 last=""
 if [[ $fresh -eq 0 && -s "$manifest" ]]; then
   last="$(grep -v '^#' "$manifest" | tail -n 1 || true)"
