@@ -3,7 +3,7 @@
 # releases and the documentation build. Labels:
 #   examples  the drying examples (2021 build) against their committed CSVs, the Python example,
 #             the Ovito files read back by MDAnalysis, the calibrated result (also label slow),
-#             a killed and resumed checkpointed job (1 and 2 ranks)
+#             a killed and resumed checkpointed job (1 and 2 ranks), the seed ensemble tool
 #   plugin    the package as a LAMMPS plugin loaded into a LAMMPS without it (builds that LAMMPS)
 #   compat    also: full builds against Debian's current lammps sources and their rows (these
 #             carry the label compat_build as well: long on a machine without a warm ccache)
@@ -59,6 +59,13 @@ foreach(np 1 2)
   set_tests_properties(examples:resume_np${np} PROPERTIES LABELS examples PROCESSORS ${np}
                        SKIP_RETURN_CODE 77)
 endforeach()
+
+# the seed ensemble (tools/drying_ensemble.py): the single cell with short stages and wall
+# seeds 1, 1, 2; a repeated seed gives identical rows, distinct seeds distinct ones
+plantcell_add_test(examples:drying_ensemble ${PLANTCELL_PYTHON3} ${CMAKE_SOURCE_DIR}/tools/drying_ensemble.py
+                   --lmp $<TARGET_FILE:lmp> --example in.drying_singlecell --seeds 1 1 2
+                   --var stage_time 8.0 --var dump_every 8.0 --out ${_run}/drying_ensemble --check)
+set_tests_properties(examples:drying_ensemble PROPERTIES LABELS examples)
 
 # Python: examples/python/drying.py through Debian's python3-lammps and our liblammps
 plantcell_add_test(examples:python_drying ${PLANTCELL_PYTHON3} ${_examples} python
