@@ -112,10 +112,10 @@ def main():
         return 1
     time.sleep(0.2)    # into the next run, between checkpoints
     # the whole job: Open MPI puts every rank in a process group of its own, so a SIGKILL to the
-    # wrapper's group alone would leave the ranks writing checkpoints for a few seconds more
-    # (measured), concurrently with the resumed job
-    while session_processes(job.pid):
-        for pid in session_processes(job.pid):
+    # wrapper's group alone leaves the ranks going on with the schedule (measured), concurrently
+    # with the resumed job
+    while pids := session_processes(job.pid):
+        for pid in pids:
             try:
                 os.kill(pid, signal.SIGKILL)
             except ProcessLookupError:

@@ -21,23 +21,12 @@ import concurrent.futures
 import csv
 import math
 import os
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tests"))
-from drying_examples import REPO, example_folder, read_table, stem  # noqa: E402
+from drying_examples import REPO, read_table, run_example  # noqa: E402
 
 COLUMNS = ("A/A0", "P/P0", "R/R0", "turgor", "A_t/A_t0")
-
-
-def run_seed(lmp, np, example, seed, variables, top):
-    """Run the example with one seed; return the path of its stage CSV."""
-    src, cwd = example_folder(example, top)
-    mpirun = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np)] if np > 1 else []
-    args = ["-var", "wall_seed", str(seed)] + [w for name, value in variables for w in ("-var", name, value)]
-    subprocess.run(mpirun + [lmp, "-in", src, "-log", "log.lammps", "-screen", "none"] + args,
-                   cwd=cwd, check=True)
-    return os.path.join(cwd, stem(example) + ".csv")
 
 
 def statistics(values):
@@ -67,10 +56,16 @@ def main():
         print("drying_ensemble: the seeds must be positive integers (displace_atoms random)")
         return 2
 
-    tops = [os.path.join(os.path.abspath(args.out), f"run{k}_seed{s}") for k, s in enumerate(args.seeds)]
+    mpirun = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(args.np)] if args.np > 1 else []
+
+    def run_seed(k):
+        """the stage CSV of run k (its own folder, wall seed args.seeds[k])"""
+        out = os.path.join(os.path.abspath(args.out), f"run{k}_seed{args.seeds[k]}")
+        variables = [("wall_seed", str(args.seeds[k]))] + [tuple(v) for v in args.var]
+        return run_example(mpirun + [lmp], args.example, out, variables=variables)[0]
+
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        paths = list(pool.map(lambda k: run_seed(lmp, args.np, args.example, args.seeds[k], args.var,
-                                                 tops[k]), range(len(args.seeds))))
+        paths = list(pool.map(run_seed, range(len(args.seeds))))
     tables = [read_table(p) for p in paths]
     header = tables[0][0]
     col = {name: header.index(name) for name in header}
