@@ -378,7 +378,14 @@ void FixPlantCellDrying::init_list(int, NeighList *ptr)
 void FixPlantCellDrying::setup(int)
 {
   stage_wall_start = MPI_Wtime();
-  if (control.done()) return;
+  if (control.done()) {
+    // a run after the schedule: the setup forces carry the ambient load, as every step's do
+    if (ambient > 0.0) {
+      cell->measure_rings();
+      post_force(0);
+    }
+    return;
+  }
   if (!rate_variable.empty() && !rates_evaluated) evaluate_cell_rates();
   if (fresh_mass == 0.0) {
     fresh_mass = group_mass();

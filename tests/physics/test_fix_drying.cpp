@@ -329,3 +329,21 @@ TEST_F(FixDrying, BadInput)
   EXPECT_THAT(error_of("fix dry half plantcell/drying cell cell\nrun 0"),
               AllOf(HasSubstr("atom type 1 has"), HasSubstr("atoms outside group half")));
 }
+
+// a run after the schedule has ended: its setup forces carry the ambient load (the pair's
+// background pressure on every wall ring) as every step's forces do; before, the setup skipped it
+// and the first half kick of the run pushed every wall particle by the load of one wall spacing
+TEST_F(FixDrying, ARunAfterTheScheduleKeepsTheAmbientLoadAtItsSetup)
+{
+  command(drying_deck(capped_fix("max_steps 200"), "background 200") + "run 100000");
+  EXPECT_EQ(evaluate("f_dry"), 0.0);    // the schedule is done
+  // the wall's radial force sum r.F (the cell is centred at the origin), which the ambient load
+  // (200 kPa on the ring's outside) lowers by about 6.7e8 nN um
+  command("group wall type 2\nvariable radial atom x*fx+y*fy\n"
+          "compute radial wall reduce sum v_radial\nthermo_style custom step c_radial\nrun 1 post no");
+  const double moving = evaluate("c_radial");
+  command("run 0 post no");
+  const double setup = evaluate("c_radial");
+  // measured: 9.70e7 at the setup and 9.79e7 a step before; without the load at the setup 7.67e8
+  EXPECT_NEAR(setup, moving, 0.05 * std::fabs(moving) + 1e7);
+}
