@@ -67,6 +67,21 @@ plantcell_add_test(examples:drying_ensemble ${PLANTCELL_PYTHON3} ${CMAKE_SOURCE_
                    --var stage_time 8.0 --var dump_every 8.0 --out ${_run}/drying_ensemble --check)
 set_tests_properties(examples:drying_ensemble PROPERTIES LABELS examples)
 
+# the hold of a stage (tools/hold_stage.py): the single cell's turgid stage converged at
+# force_tol 3e-4 stays over 4000 more steps (measured: turgor -0.01 kPa, area -0.000 %); its
+# x = 0.8 stage capped at 8 us does not (turgor -3.07 kPa, elongation +0.53 %)
+plantcell_add_test(examples:hold_stage_stays ${PLANTCELL_PYTHON3} ${CMAKE_SOURCE_DIR}/tools/hold_stage.py
+                   --lmp $<TARGET_FILE:lmp> --example in.drying_singlecell --schedule 1.0
+                   --var drying "force_tol 3e-4" --steps 4000 --every 1000
+                   --out ${_run}/hold_stage_stays --check)
+plantcell_add_test(examples:hold_stage_leaves ${PLANTCELL_PYTHON3} ${CMAKE_SOURCE_DIR}/tools/hold_stage.py
+                   --lmp $<TARGET_FILE:lmp> --example in.drying_singlecell --schedule "1.0 0.8"
+                   --var stage_time 8.0 --steps 4000 --every 1000
+                   --out ${_run}/hold_stage_leaves --check)
+set_tests_properties(examples:hold_stage_stays examples:hold_stage_leaves PROPERTIES LABELS examples)
+set_tests_properties(examples:hold_stage_leaves PROPERTIES
+                     PASS_REGULAR_EXPRESSION "the stage's state did not stay: .*turgor")
+
 # Python: examples/python/drying.py through Debian's python3-lammps and our liblammps
 plantcell_add_test(examples:python_drying ${PLANTCELL_PYTHON3} ${_examples} python
                    --lib $<TARGET_FILE_DIR:lammps> --out ${_run}/examples_python_drying/out
