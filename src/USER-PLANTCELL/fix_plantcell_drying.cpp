@@ -370,22 +370,26 @@ void FixPlantCellDrying::init_list(int, NeighList *ptr)
   list = ptr;
 }
 
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellDrying::setup(int)
+{
+  stage_wall_start = MPI_Wtime();
+  if (!control.done()) setup_schedule();
+  // the setup forces carry the ambient load as every step's do, also in a run after the schedule
+  if (ambient > 0.0) {
+    cell->measure_rings();
+    post_force(0);
+  }
+}
+
 /* ----------------------------------------------------------------------
    the first setup takes the input state as fresh (x = 1); each setup enters the current stage
    if its laws are not applied yet
 ------------------------------------------------------------------------- */
 
-void FixPlantCellDrying::setup(int)
+void FixPlantCellDrying::setup_schedule()
 {
-  stage_wall_start = MPI_Wtime();
-  if (control.done()) {
-    // a run after the schedule: the setup forces carry the ambient load, as every step's do
-    if (ambient > 0.0) {
-      cell->measure_rings();
-      post_force(0);
-    }
-    return;
-  }
   if (!rate_variable.empty() && !rates_evaluated) evaluate_cell_rates();
   if (fresh_mass == 0.0) {
     fresh_mass = group_mass();
@@ -411,10 +415,6 @@ void FixPlantCellDrying::setup(int)
     stage_start = update->ntimestep;
     control.start_stage();
     begin_stage();
-  }
-  if (ambient > 0.0) {
-    cell->measure_rings();
-    post_force(0);
   }
 }
 

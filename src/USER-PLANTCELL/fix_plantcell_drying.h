@@ -92,6 +92,7 @@ class FixPlantCellDrying : public Fix {
   int comm_stage;                // what pack_forward_comm sends
 
   // stage control
+  void setup_schedule();    // setup() while stages remain
   void begin_stage();
   void ramp_on();
   void finish_stage(bool converged);
