@@ -37,6 +37,11 @@ doc/src/Validation_plantcell.rst). Largest error of each grid point, in the orde
   singlecell  --var solids 0.48 0.50 --var contraction 0.15 0.16: 4.33, 4.36, 6.60, 6.51 %:
               chosen s 0.48, c 0.16, the seven-cell laws (largest error of A, P, R 4.36 %,
               A/A0 at 0.6; rms 2.65 %)
+23 Dec 2026, the examples' stop force_tol 3e-4 (stable states; the unit cell's dried stages at 3e-3
+were buckled saddles), 480 us caps, the unit cell's wall_inertia 24 (t_bend/12)^3 (dt 0.0184 us):
+  unitcell    --reference: the seven cells at the same stop; --var t_bend 16 16.5 17 17.5 18:
+              1.30, 1.42, 1.52, 0.92, 1.03 x allowance: chosen t_bend 17.5 um (largest 1.83 %,
+              R/R0 at 0.2, and 3.6 kPa at 0.6); the built-in turgor 225 kPa kept
 Earlier calibrations, with the wall particles' own pressure (wall_pressure own): at dt 0.002 us
 and the built-in turgor 187 kPa, singlecell s 0.50, c 0.16 (--var solids 0.48 0.50 --var
 contraction 0.16 0.17: rms 2.80, 2.80, 2.60, 2.81 %); sevencell s 0.49, c 0.17 (4.67 %; from

@@ -94,8 +94,8 @@ TEST_F(DryingScenes, UnitCellDriesWithFixedNeighborhoods)
 TEST_F(DryingScenes, UnitCellWallCarriesTheTurgorWithTheMirroredWallPressure)
 {
   command(example("unitcell", "schedule 1.0"));    // mirror: the pair style's default
-  // kPa: the converged turgid state (192.8 at force_tol 3e-3 from the built-in 225 kPa, which the
-  // unit-cell calibration fitted; the seven cells reach 188.9)
+  // kPa: the converged turgid state (192.1 at the example's force_tol 3e-4, 192.8 at 3e-3, from
+  // the built-in 225 kPa, which the unit-cell calibration fitted; the seven cells reach 188.6)
   EXPECT_NEAR(row(1, TURGOR), 192.8, 1.0);
   EXPECT_LT(std::fabs(row(1, CONSIST)), 0.01);    // 0.21 % measured
   lmp.reset(make_lammps(MPI_COMM_WORLD));
