@@ -78,8 +78,9 @@ std::string joined(const std::vector<double> &values)
 constexpr double DEFAULT_SOLIDS = 0.48, DEFAULT_CONTRACTION = 0.16;
 // version of the restart record (1: no per-cell rates; 2: the thickness and the kernel kept by
 // the fix; 3: the fluid model owns them, rows carry their column count; 4: the fresh per-cell
-// metrics of the tissue columns)
-constexpr int RESTART_FORMAT = 5;
+// metrics of the tissue columns; 5: the fresh fluid area; 6: the wall time of the current stage in
+// earlier runs, appended, so that a format-5 record still reads)
+constexpr int RESTART_FORMAT = 6, RESTART_FORMAT_NO_WALL_TIME = 5;
 enum CommStage { COMM_MASS, COMM_RHO };
 
 // the keywords' settings before the stage control exists
@@ -104,7 +105,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *lmp, int narg, char **arg) :
     stage_start(-1), have_reference(false), ref_area(0.0), ref_diameter(0.0), ref_perimeter(0.0),
     ref_roundness(0.0), ref_tissue_area(0.0), ref_fluid_area(0.0), fresh_mass(0.0), thickness_ratio(1.0), cell(nullptr), fluid(nullptr),
     list(nullptr), ambient(0.0), stopped_run(false), rates_evaluated(false),
-    stage_wall_start(0.0), comm_stage(COMM_MASS)
+    stage_wall_start(0.0), stage_wall_before(0.0), comm_stage(COMM_MASS)
 {
   if (narg < 5 || strcmp(arg[3], "cell") != 0)
     error->all(FLERR,
@@ -667,6 +668,7 @@ void FixPlantCellDrying::finish_stage(bool converged)
   control.next_stage();
   stage_start = update->ntimestep;
   stage_wall_start = MPI_Wtime();
+  stage_wall_before = 0.0;
   if (!control.done()) begin_stage();
   if (control.done() || stage_pause) {
     // end the run as fix halt does; post_run() restores the user's time limit
@@ -717,7 +719,7 @@ void FixPlantCellDrying::fill_row(bool converged, StageReport::Row &row)
   row[S::THICKNESS] = thickness;
   row[S::STEPS] = (double) steps;
   row[S::CONVERGED] = converged ? 1.0 : 0.0;
-  row[S::WALL_TIME] = MPI_Wtime() - stage_wall_start;
+  row[S::WALL_TIME] = stage_wall_before + MPI_Wtime() - stage_wall_start;
   // the share of the wall tension that the neighboring cells' forces carry: the static
   // balance of a cell in a cluster is consistency = neighbor_load, of a lone cell 0
   // (+ 0.0: no -0 in the rows when the load is 0 and the turgor negative)
@@ -847,6 +849,10 @@ void FixPlantCellDrying::fill_tissue_columns(StageReport::Row &row, double area_
 
 void FixPlantCellDrying::post_run()
 {
+  // a stage that goes on in the next run (checkpoints, a run N) keeps the time it took so far;
+  // between runs nothing more is counted (a write_restart there adds only the time since)
+  stage_wall_before += MPI_Wtime() - stage_wall_start;
+  stage_wall_start = MPI_Wtime();
   if (stopped_run) timer->reset_timeout();
   stopped_run = false;
 }
@@ -1130,6 +1136,8 @@ void FixPlantCellDrying::write_restart(FILE *file)
   buf.insert(buf.end(), ref_cells.begin(), ref_cells.end());
   buf.push_back((double) cell_rates.size());
   buf.insert(buf.end(), cell_rates.begin(), cell_rates.end());
+  // the current stage's wall time so far: earlier runs and this one up to the restart file
+  buf.push_back(stage_wall_before + MPI_Wtime() - stage_wall_start);
   if (comm->me == 0) {
     const int size = (int) (buf.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, file);
@@ -1141,9 +1149,10 @@ void FixPlantCellDrying::restart(char *raw)
 {
   const double *buf = (const double *) raw;
   size_t k = 0;
-  if ((int) buf[k++] != RESTART_FORMAT)
-    error->all(FLERR, "Fix plantcell/drying: restart record format {} is not {}", buf[0],
-               RESTART_FORMAT);
+  const int format = (int) buf[k++];
+  if (format != RESTART_FORMAT && format != RESTART_FORMAT_NO_WALL_TIME)
+    error->all(FLERR, "Fix plantcell/drying: restart record format {} is not {} or {}", buf[0],
+               RESTART_FORMAT_NO_WALL_TIME, RESTART_FORMAT);
   const size_t n = (size_t) buf[k++];
   const std::vector<double> stored(buf + k, buf + k + n);
   k += n;
@@ -1178,4 +1187,6 @@ void FixPlantCellDrying::restart(char *raw)
   set_layout();
   const size_t ncells = (size_t) buf[k++];
   cell_rates.assign(buf + k, buf + k + ncells);
+  k += ncells;
+  stage_wall_before = format == RESTART_FORMAT ? buf[k++] : 0.0;
 }

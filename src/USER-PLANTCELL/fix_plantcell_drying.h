@@ -87,7 +87,8 @@ class FixPlantCellDrying : public Fix {
   double ambient;             // pressure outside the wall rings: the pair's background
   bool stopped_run;
   bool rates_evaluated;       // the variable evaluated by this fix instance
-  double stage_wall_start;
+  double stage_wall_start;     // MPI_Wtime() at the start of the current stage or run
+  double stage_wall_before;    // wall time of the current stage in earlier runs (s)
   std::vector<double> before;    // summation densities before a mass change, per local atom
   int comm_stage;                // what pack_forward_comm sends
 

@@ -280,6 +280,36 @@ TEST_F(FixDrying, RestartWithFireContinuesIdentically)
   expect_restart_continues("", "", true);
 }
 
+// a stage that spans runs (checkpoints: a run ends every N steps) reports the wall time of all
+// of them, also when it goes on from a restart file; stage 1 of the capped deck ends at step
+// 400, the first run does 390 of its steps
+TEST_F(FixDrying, StageWallTimeCountsEveryRunOfTheStage)
+{
+  auto timed = [](LAMMPS_NS::LAMMPS *lmp, const std::string &lines) {
+    const double start = MPI_Wtime();
+    run_commands(lmp, lines);
+    return MPI_Wtime() - start;
+  };
+  command(drying_deck(capped_fix()));
+  const double first_run = timed(lmp.get(), "run 390");
+  const double second_run = timed(lmp.get(), "run 100000");
+  const auto straight = rows(4);
+  EXPECT_GT(straight[0][WALLTIME], 0.8 * first_run);    // before: the last 10 steps only
+  EXPECT_LT(straight[0][WALLTIME], first_run + second_run);
+
+  const std::string file = "fix_drying_test_walltime.restart";
+  auto first = std::unique_ptr<LAMMPS_NS::LAMMPS>(make_lammps(MPI_COMM_WORLD));
+  run_commands(first.get(), drying_deck(capped_fix()));
+  const double before_restart = timed(first.get(), "run 390\nwrite_restart " + file);
+  first.reset();
+  lmp.reset(make_lammps(MPI_COMM_WORLD));
+  command("read_restart " + file +
+          "\nfix integrate all plantcell/integrate\nfix plane all enforce2d\n" + drying_setup() +
+          "group fluid type 1\n" + capped_fix() + "\nrun 100000");
+  EXPECT_GT(rows(4)[0][WALLTIME], 0.8 * before_restart);
+  if (rank() == 0) std::remove(file.c_str());
+}
+
 TEST_F(FixDrying, RestartRefusesAnotherSchedule)
 {
   const std::string file = "fix_drying_test2.restart";
