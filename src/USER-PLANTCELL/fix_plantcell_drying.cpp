@@ -81,6 +81,9 @@ constexpr double DEFAULT_SOLIDS = 0.48, DEFAULT_CONTRACTION = 0.16;
 // metrics of the tissue columns; 5: the fresh fluid area; 6: the wall time of the current stage in
 // earlier runs, appended, so that a format-5 record still reads)
 constexpr int RESTART_FORMAT = 6, RESTART_FORMAT_NO_WALL_TIME = 5;
+// smallest distance of two group atoms of one cell, over the spacing, below which the stage end
+// warns of paired fluid: sound stages of the examples stay at 0.76 or more, paired ones fall to 0
+constexpr double PAIRED_SPACING = 0.5;
 enum CommStage { COMM_MASS, COMM_RHO };
 
 // the keywords' settings before the stage control exists
@@ -664,6 +667,15 @@ void FixPlantCellDrying::finish_stage(bool converged)
                      control.peak_kinetic_energy());
   } else if (!converged)
     kinetic_energy();    // collective
+  // SPH particles of a cell closer than half a spacing have paired (tensile instability): the
+  // rows then describe a broken particle arrangement, not the fluid the model means
+  const bool has_fluid = group->count(igroup) > 1;    // collective
+  if (comm->me == 0 && has_fluid && row[StageCol::MIN_DISTANCE] < PAIRED_SPACING)
+    error->warning(FLERR,
+                   "Fix plantcell/drying: stage {} (x = {}) ends with two group atoms of one cell "
+                   "{:.3f} spacings apart: the fluid has paired (tensile instability), its rows "
+                   "are not those of a sound SPH fluid",
+                   stage + 1, x, row[StageCol::MIN_DISTANCE]);
 
   control.next_stage();
   stage_start = update->ntimestep;

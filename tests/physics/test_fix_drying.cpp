@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 
 using namespace PlantCellTest;
 using ::testing::AllOf;
@@ -307,6 +309,29 @@ TEST_F(FixDrying, StageWallTimeCountsEveryRunOfTheStage)
           "\nfix integrate all plantcell/integrate\nfix plane all enforce2d\n" + drying_setup() +
           "group fluid type 1\n" + capped_fix() + "\nrun 100000");
   EXPECT_GT(rows(4)[0][WALLTIME], 0.8 * before_restart);
+  if (rank() == 0) std::remove(file.c_str());
+}
+
+// a stage whose fluid has paired (two particles of a cell closer than half a spacing) says so:
+// the capped deck's stages (cubic kernel, no background pressure) end at 0.92, 0.28, 0.015 and
+// 0.011 spacings, so stages 2 to 4 warn and the fresh stage does not
+TEST_F(FixDrying, WarnsOfPairedFluidAtTheStageEnd)
+{
+  const std::string file = "fix_drying_pairing.log";
+  command("log " + file + "\n" + drying_deck(capped_fix()) + "run 100000\nlog none");
+  const auto r = rows(4);
+  std::ifstream in(file);
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const char *x[] = {"1", "0.8", "0.5", "0.2"};
+  int paired = 0;
+  for (int s = 0; s < 4; s++) {
+    const std::string warning = fmt::format("stage {} (x = {}) ends with two group atoms of one "
+                                            "cell {:.3f} spacings apart: the fluid has paired",
+                                            s + 1, x[s], r[s][DMIN]);
+    EXPECT_EQ(log.find(warning) != std::string::npos, r[s][DMIN] < 0.5) << warning;
+    paired += r[s][DMIN] < 0.5;
+  }
+  EXPECT_EQ(paired, 3);
   if (rank() == 0) std::remove(file.c_str());
 }
 
