@@ -52,8 +52,7 @@ class FixDrying : public DryingTest {
                  relax(drying_deck(capped_fix(extra), pair_extra)) + "run 1000\nwrite_restart " + file);
     first.reset();
     lmp.reset(make_lammps(MPI_COMM_WORLD));
-    command(relax("read_restart " + file + "\nfix integrate all plantcell/integrate\nfix plane all enforce2d\n" +
-                  drying_setup() + "group fluid type 1\n" + capped_fix(extra) + "\nrun 100000"));
+    command(relax(resumed_deck(file, capped_fix(extra)) + "run 100000"));
     const auto resumed = rows(4);
     for (int s = 0; s < 4; s++)
       for (int c = 0; c < NCOL; c++)
@@ -61,6 +60,13 @@ class FixDrying : public DryingTest {
           EXPECT_NEAR(resumed[s][c], straight[s][c], 1e-6 * std::max(1.0, std::fabs(straight[s][c])))
             << extra << " stage " << s + 1 << " column " << c + 1;
     if (rank() == 0) std::remove(file.c_str());
+  }
+  // the single cell read back from a restart file, with the deck's fixes and fix_line
+  static std::string resumed_deck(const std::string &file, const std::string &fix_line)
+  {
+    return "read_restart " + file +
+        "\nfix integrate all plantcell/integrate\nfix plane all enforce2d\n" + drying_setup() +
+        "group fluid type 1\n" + fix_line + "\n";
   }
   // total mass of the fluid (type 1) atoms
   double fluid_mass()
@@ -305,9 +311,7 @@ TEST_F(FixDrying, StageWallTimeCountsEveryRunOfTheStage)
   const double before_restart = timed(first.get(), "run 390\nwrite_restart " + file);
   first.reset();
   lmp.reset(make_lammps(MPI_COMM_WORLD));
-  command("read_restart " + file +
-          "\nfix integrate all plantcell/integrate\nfix plane all enforce2d\n" + drying_setup() +
-          "group fluid type 1\n" + capped_fix() + "\nrun 100000");
+  command(resumed_deck(file, capped_fix()) + "run 100000");
   EXPECT_GT(rows(4)[0][WALLTIME], 0.8 * before_restart);
   if (rank() == 0) std::remove(file.c_str());
 }
@@ -322,12 +326,11 @@ TEST_F(FixDrying, WarnsOfPairedFluidAtTheStageEnd)
   const auto r = rows(4);
   std::ifstream in(file);
   const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const char *x[] = {"1", "0.8", "0.5", "0.2"};
   int paired = 0;
   for (int s = 0; s < 4; s++) {
     const std::string warning = fmt::format("stage {} (x = {}) ends with two group atoms of one "
                                             "cell {:.3f} spacings apart: the fluid has paired",
-                                            s + 1, x[s], r[s][DMIN]);
+                                            s + 1, r[s][X], r[s][DMIN]);
     EXPECT_EQ(log.find(warning) != std::string::npos, r[s][DMIN] < 0.5) << warning;
     paired += r[s][DMIN] < 0.5;
   }
